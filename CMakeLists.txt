@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.18)
+project(rasterization_course_kit LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(KIT_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+if(KIT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs highgui)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Catch2 2 REQUIRED)
+
+include(CTest)
+include(Catch)
+include(framework/kit.cmake)
+
+add_subdirectory(framework)
+foreach(assignment a0 a1 a2)
+  add_subdirectory(assignments/${assignment})
+endforeach()
+if(KIT_HAS_REFERENCE)
+  add_subdirectory(tests)
+endif()

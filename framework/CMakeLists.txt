@@ -1,0 +1,15 @@
+add_library(kit_framework STATIC
+  triangle.cpp
+  rasterizer.cpp
+  clip.cpp
+  line.cpp
+  sample_pattern.cpp
+  image_io.cpp
+  window.cpp
+  app.cpp)
+target_include_directories(kit_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kit_framework PUBLIC Eigen3::Eigen ${OpenCV_LIBS} fmt::fmt CLI11::CLI11)
+target_include_directories(kit_framework SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+add_library(kit_catch_main OBJECT catch_main.cpp)
+target_link_libraries(kit_catch_main PUBLIC Catch2::Catch2)

@@ -1,0 +1,105 @@
+# Build helpers shared by every assignment.
+#
+# An assignment is a set of task files (one per task, the only files a student edits) plus an app
+# and public tests. Every task file exists twice with the same name and declarations: the stub in
+# assignments/<a>/ and the solution in reference/<a>/. Each program is built once per variant:
+#   <a>, <a>_tests                      from the student's files
+#   <a>_reference, <a>_tests_reference  from reference/ (instructor repository only)
+# Upstream assignments' task files come from the same variant, so A2's app draws with the
+# student's own A1 projection, and A2's reference with A1's reference.
+
+get_filename_component(KIT_ROOT "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
+if(EXISTS "${KIT_ROOT}/reference")
+  set(KIT_HAS_REFERENCE ON)
+else()
+  set(KIT_HAS_REFERENCE OFF)
+endif()
+
+# kit_task_sources(<assignment> <student|reference> <out-var>): the task files of the assignment
+# and of everything upstream of it, from the given variant.
+function(kit_task_sources assignment variant out)
+  get_property(upstream GLOBAL PROPERTY KIT_${assignment}_UPSTREAM)
+  get_property(tasks GLOBAL PROPERTY KIT_${assignment}_TASKS)
+  set(result "")
+  foreach(up IN LISTS upstream)
+    kit_task_sources(${up} ${variant} up_sources)
+    list(APPEND result ${up_sources})
+  endforeach()
+  if(variant STREQUAL "reference")
+    set(dir "${KIT_ROOT}/reference/${assignment}")
+  else()
+    set(dir "${KIT_ROOT}/assignments/${assignment}")
+  endif()
+  foreach(task IN LISTS tasks)
+    list(APPEND result "${dir}/${task}")
+  endforeach()
+  list(REMOVE_DUPLICATES result)
+  set(${out} ${result} PARENT_SCOPE)
+endfunction()
+
+function(kit_include_dirs assignment out)
+  get_property(upstream GLOBAL PROPERTY KIT_${assignment}_UPSTREAM)
+  set(result "${KIT_ROOT}/assignments/${assignment}")
+  foreach(up IN LISTS upstream)
+    kit_include_dirs(${up} up_dirs)
+    list(APPEND result ${up_dirs})
+  endforeach()
+  list(REMOVE_DUPLICATES result)
+  set(${out} ${result} PARENT_SCOPE)
+endfunction()
+
+# kit_assignment(<name> TASKS <files...> [UPSTREAM <assignments...>] [APP <main.cpp>]
+#                [TESTS <test files...>] [FILLS_TRIANGLES])
+# FILLS_TRIANGLES: the assignment's tasks define rst::rasterizer::rasterize_triangle*; without it
+# (and without an upstream that does) the app links framework/fill_not_linked.cpp instead.
+function(kit_assignment name)
+  cmake_parse_arguments(ARG "FILLS_TRIANGLES" "APP" "TASKS;UPSTREAM;TESTS" ${ARGN})
+  set_property(GLOBAL PROPERTY KIT_${name}_TASKS ${ARG_TASKS})
+  set_property(GLOBAL PROPERTY KIT_${name}_UPSTREAM ${ARG_UPSTREAM})
+  set(fills ${ARG_FILLS_TRIANGLES})
+  foreach(up IN LISTS ARG_UPSTREAM)
+    get_property(up_fills GLOBAL PROPERTY KIT_${up}_FILLS)
+    if(up_fills)
+      set(fills ON)
+    endif()
+  endforeach()
+  set_property(GLOBAL PROPERTY KIT_${name}_FILLS ${fills})
+  kit_include_dirs(${name} include_dirs)
+
+  set(variants student)
+  if(KIT_HAS_REFERENCE)
+    list(APPEND variants reference)
+  endif()
+  foreach(variant IN LISTS variants)
+    if(variant STREQUAL "reference")
+      set(suffix _reference)
+    else()
+      set(suffix "")
+    endif()
+    kit_task_sources(${name} ${variant} sources)
+    if(NOT fills)
+      list(APPEND sources "${KIT_ROOT}/framework/fill_not_linked.cpp")
+    endif()
+    set(objects ${name}_tasks${suffix})
+    add_library(${objects} OBJECT ${sources})
+    target_include_directories(${objects} PUBLIC ${include_dirs})
+    target_link_libraries(${objects} PUBLIC kit_framework)
+
+    if(ARG_APP)
+      add_executable(${name}${suffix} ${ARG_APP})
+      target_link_libraries(${name}${suffix} PRIVATE ${objects} kit_framework)
+    endif()
+    if(ARG_TESTS)
+      add_executable(${name}_tests${suffix} ${ARG_TESTS})
+      target_link_libraries(${name}_tests${suffix} PRIVATE ${objects} kit_framework kit_catch_main)
+      if(variant STREQUAL "reference")
+        add_test(NAME ${name}_public_tests_pass_on_reference COMMAND ${name}_tests${suffix})
+        set_tests_properties(${name}_public_tests_pass_on_reference PROPERTIES LABELS "reference")
+      elseif(NOT KIT_HAS_REFERENCE)
+        # The student kit: the self-test runs the public tests against the student's files.
+        add_test(NAME ${name}_public_tests COMMAND ${name}_tests)
+        set_tests_properties(${name}_public_tests PROPERTIES LABELS "student")
+      endif()
+    endif()
+  endforeach()
+endfunction()
