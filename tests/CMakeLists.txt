@@ -1,1 +1,5 @@
-# The project's own tests (instructor repository only).
+# The project's own tests (instructor repository only): framework, reference solutions, apps and
+# scripts. Each folder registers its CTest tests.
+add_subdirectory(framework)
+add_subdirectory(reference)
+add_subdirectory(apps)
