@@ -5,6 +5,8 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "rasterizer.h"
+
 namespace rst {
 
 // The command line every assignment app shares, as in the course:
@@ -24,5 +26,9 @@ void add_app_options(CLI::App& cli, app_options& options);
 // Renders as the options say; render(angle) returns the image for that angle. Returns the
 // process exit status (errors are printed, naming what failed).
 int run_app(const std::string& name, const app_options& options, const std::function<cv::Mat(float angle)>& render);
+
+// Once per process: when every triangle of the last frame was clipped away, says so on stderr and
+// names the usual cause (a projection that puts everything behind the camera).
+void explain_empty_frame(const rasterizer& r);
 
 }  // namespace rst

@@ -108,6 +108,7 @@ void rasterizer::set_sample_pattern(const sample_pattern& pattern) {
 void rasterizer::clear(Buffers buff) {
   if ((buff & Buffers::Color) == Buffers::Color) {
     std::fill(frame_buf.begin(), frame_buf.end(), Eigen::Vector3f::Zero());
+    stats = {};
     std::fill(sample_color_buf.begin(), sample_color_buf.end(), Eigen::Vector3f::Zero());
   }
   if ((buff & Buffers::Depth) == Buffers::Depth) {
@@ -171,7 +172,10 @@ void rasterizer::draw(pos_buf_id pos_buffer, ind_buf_id ind_buffer, col_buf_id c
       polygon[k].view_pos = (model_view * p).head<3>();
       polygon[k].color = colors[i];
     }
-    draw_polygon(clip_polygon(polygon), type);
+    const std::vector<clip_vertex> visible = clip_polygon(polygon);
+    ++stats.triangles_in;
+    if (visible.empty()) ++stats.triangles_clipped_away;
+    draw_polygon(visible, type);
   }
   if (type == Primitive::Triangle && samples.count() > 1) resolve();
 }
@@ -187,6 +191,7 @@ void rasterizer::draw_polygon(const std::vector<clip_vertex>& polygon, Primitive
     return;
   }
   for (size_t i = 1; i + 1 < polygon.size(); ++i) {
+    ++stats.triangles_rasterized;
     const Triangle t = to_screen(polygon[0], polygon[i], polygon[i + 1]);
     if (samples.count() > 1)
       rasterize_triangle_msaa(t);

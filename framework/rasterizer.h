@@ -21,6 +21,13 @@ struct pos_buf_id { int pos_id = 0; };
 struct ind_buf_id { int ind_id = 0; };
 struct col_buf_id { int col_id = 0; };
 
+// What draw() did since the last clear of the colour buffer.
+struct draw_counters {
+  size_t triangles_in = 0;            // triangles handed to draw()
+  size_t triangles_clipped_away = 0;  // of those, entirely behind the near or beyond the far plane
+  size_t triangles_rasterized = 0;    // screen-space triangles after clipping (a clipped one can become 2 or 3)
+};
+
 // The course's rasterizer, with its API, and the conventions of docs/conventions.md:
 //  - screen space: pixel (x, y) covers [x, x+1) x [y, y+1), +y up, its centre is (x+0.5, y+0.5);
 //  - frame_buffer()[get_index(x, y)] is pixel (x, y); row 0 of the buffer is the top of the
@@ -60,6 +67,7 @@ public:
   const std::vector<float>& depth_buffer() const { return depth_buf; }
   int buffer_width() const { return width; }
   int buffer_height() const { return height; }
+  const draw_counters& counters() const { return stats; }
   // Bytes held by the colour, depth and per-sample buffers.
   size_t buffer_bytes() const;
 
@@ -104,6 +112,7 @@ private:
   std::vector<Eigen::Vector3f> sample_color_buf;
   std::vector<float> sample_depth_buf;
 
+  draw_counters stats;
   int width, height;
   int next_id = 0;
   int get_next_id() { return next_id++; }

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
     r.set_view(lookat ? get_view_matrix(eye_pos, {0, 0, -1}, {0, 1, 0}) : get_view_matrix(eye_pos));
     r.set_projection(get_projection_matrix(45, 1, 0.1, 50));
     r.draw(pos_id, ind_id, rst::Primitive::Line);
+    rst::explain_empty_frame(r);
     return rst::to_image(r.frame_buffer(), 700, 700);
   });
 }

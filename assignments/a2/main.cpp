@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     r.set_view(get_view_matrix(eye_pos));
     r.set_projection(get_projection_matrix(45, 1, 0.1, 50));
     r.draw(pos_id, ind_id, col_id, rst::Primitive::Triangle);
+    rst::explain_empty_frame(r);
     return rst::to_image(r.frame_buffer(), width, height);
   });
 }
