@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 machine to the course's pictures:
+#   ./setup.sh            installs what is missing, builds into build/, renders every assignment
+#                         with the reference solution into out/
+#   ./setup.sh --no-demo  the same without the rendering (CI)
+# As root it installs the missing Debian packages itself; otherwise it prints the sudo line to run.
+set -Eeuo pipefail
+
+demo=1
+for arg in "$@"; do
+  case "$arg" in
+    --no-demo) demo=0 ;;
+    -h | --help)
+      sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'
+      exit 0
+      ;;
+    *)
+      echo "setup.sh: unknown argument '$arg' (try --help)" >&2
+      exit 2
+      ;;
+  esac
+done
+
+cd "$(dirname "${BASH_SOURCE[0]}")"
+step="starting"
+trap 'echo "setup.sh: FAILED while ${step} (exit status $?)" >&2' ERR
+begin() {
+  step=$1
+  echo "==> $1"
+}
+
+# The compiler and build tools, the libraries the kit is built on, and what the tests use (a real
+# window under Xvfb driven by xdotool, screenshots and image comparison with ImageMagick, xwininfo
+# from x11-utils, and bubblewrap for the grader's sandbox).
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libopencv-dev catch2 libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+  xvfb xauth xdotool imagemagick x11-utils bubblewrap
+)
+
+begin "checking the Debian packages"
+command -v dpkg-query >/dev/null || {
+  echo "setup.sh: dpkg-query not found: this script installs Debian packages (Debian 12 or a derivative)." >&2
+  echo "  Install these by other means, then run: cmake -S . -B build && cmake --build build" >&2
+  echo "  ${packages[*]}" >&2
+  exit 1
+}
+missing=()
+for package in "${packages[@]}"; do
+  if [[ $(dpkg-query -W -f='${Status}' "$package" 2>/dev/null) != "install ok installed" ]]; then
+    missing+=("$package")
+  fi
+done
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "all ${#packages[@]} packages are installed"
+elif [[ $(id -u) -eq 0 ]]; then
+  begin "installing ${missing[*]}"
+  apt-get update
+  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+else
+  echo "setup.sh: these packages are missing: ${missing[*]}" >&2
+  echo "Install them with:" >&2
+  echo "  sudo apt-get update && sudo apt-get install -y --no-install-recommends ${missing[*]}" >&2
+  echo "then run ./setup.sh again." >&2
+  exit 1
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+begin "configuring build/ (cmake -S . -B build -DCMAKE_BUILD_TYPE=Release)"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+begin "building with $jobs jobs (cmake --build build -j$jobs)"
+cmake --build build -j"$jobs"
+
+if [[ $demo -eq 0 ]]; then
+  echo "built: the apps are in $(pwd)/build/bin; run ./run_tests.sh to test everything"
+  exit 0
+fi
+
+begin "rendering every assignment with the reference solution into out/"
+mkdir -p out
+export RST_HEADLESS=1
+written=()
+# render <app> <image> [args...]
+render() {
+  local app=$1 image=$2
+  shift 2
+  if [[ ! -x build/bin/$app ]]; then
+    echo "note: build/bin/$app does not exist yet; skipped out/$image"
+    return 0
+  fi
+  step="rendering out/$image with build/bin/$app $*"
+  build/bin/"$app" "$@" "out/$image" >/dev/null
+  written+=("$(pwd)/out/$image   ($app $*)")
+}
+render a0_reference a0.png
+render a1_reference a1_r20.png -r 20
+render a2_reference a2.png
+render a2_reference a2_msaa.png --msaa
+
+echo
+echo "Done. The reference solution's pictures:"
+for line in "${written[@]}"; do echo "  $line"; done
+echo "Next: ./run_tests.sh runs every test; build/bin/a1 opens the A1 window (a / d rotate, Esc quits)."
