@@ -13,10 +13,10 @@ logs=$(mktemp -d "${TMPDIR:-/tmp}/run_tests.XXXXXX")
 trap 'rm -rf "$logs"' EXIT
 
 # Tests left out of the sanitizer run, by CTest label:
-#   window  the real window under Xvfb: OpenCV's Qt backend (Qt, fontconfig, the X libraries) keeps
-#           allocations alive until exit that LeakSanitizer reports as leaks in code we don't own,
-#           and the sanitizers slow it past its timing; the apps themselves run under ASan/UBSan in
-#           the "apps" tests.
+#   window  the real window under Xvfb: at exit LeakSanitizer reports allocations that OpenCV's Qt
+#           backend leaves in libdbus and libfontconfig (code we don't own) and turns the exit status
+#           after Escape into 1. The keys and pictures themselves pass under the sanitizers, and the
+#           apps' command-line modes run under ASan/UBSan in the other "apps" tests.
 #   no_asan for any other test that cannot run under the sanitizers (say why where it is declared).
 asan_exclude='^(window|no_asan)$'
 

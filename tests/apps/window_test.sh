@@ -125,7 +125,11 @@ changed=$(compare -metric AE "$work/shot_0.png" "$work/shot_10.png" null: 2>&1)
 [[ $changed != 0 ]] || fail "after key 'a' the screenshot did not change"
 echo "ok: 'a' printed angle: 10 and the picture changed ($changed pixels) to the PNG at 10 degrees"
 
+# One key at a time, as a person types: OpenCV's waitKey keeps only the last key pressed between
+# two frames, so two keys sent at once can arrive as one.
+angles() { grep -c '^angle: ' "$work/stdout"; }
 xdotool key --window "$window" d 2>/dev/null
+wait_for 10 eval '[[ $(angles) -ge 3 ]]' || fail "after key 'd' stdout did not print 'angle: 0'"
 xdotool key --window "$window" d 2>/dev/null
 wait_for 10 printed -10 || fail "after key 'd' twice stdout did not print 'angle: -10'"
 wait_for 10 shows -10 || fail "after key 'd' twice the window does not show the PNG at -10 degrees: $differing pixels differ"
