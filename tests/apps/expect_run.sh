@@ -80,7 +80,7 @@ for f in "${drawn[@]}"; do
 done
 if [[ -n $only ]]; then
   left=$(cd "$work" && find . -mindepth 1 -maxdepth 1 ! -name .stdout ! -name .stderr -printf '%P\n' | sort)
-  [[ $left == "$only" ]] || problems+=("expected only $only in the working directory, found: ${left:-nothing}")
+  [[ $left == "$only" ]] || problems+=("expected only $only in the working directory, found: $(echo ${left:-nothing})")
 fi
 
 if [[ ${#problems[@]} -eq 0 ]]; then
@@ -88,7 +88,11 @@ if [[ ${#problems[@]} -eq 0 ]]; then
   exit 0
 fi
 echo "FAILED: $*"
-echo "  in an empty working directory${env_args:+, environment changes: ${env_args[*]}}"
+if [[ ${#env_args[@]} -gt 0 ]]; then
+  echo "  in an empty working directory, with env ${env_args[*]}"
+else
+  echo "  in an empty working directory"
+fi
 for p in "${problems[@]}"; do echo "  - $p"; done
 echo "--- stdout ---"
 head -c 4000 "$work/.stdout"
