@@ -180,6 +180,18 @@ void rasterizer::draw(pos_buf_id pos_buffer, ind_buf_id ind_buffer, col_buf_id c
   if (type == Primitive::Triangle && samples.count() > 1) resolve();
 }
 
+void rasterizer::draw_screen_triangles(const std::vector<Triangle>& triangles) {
+  for (const Triangle& t : triangles) {
+    ++stats.triangles_in;
+    ++stats.triangles_rasterized;
+    if (samples.count() > 1)
+      rasterize_triangle_msaa(t);
+    else
+      rasterize_triangle(t);
+  }
+  if (samples.count() > 1) resolve();
+}
+
 void rasterizer::draw_polygon(const std::vector<clip_vertex>& polygon, Primitive type) {
   if (polygon.empty()) return;
   if (type == Primitive::Line) {

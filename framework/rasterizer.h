@@ -62,6 +62,11 @@ public:
   // The same, every vertex white (the course's A1 wireframe).
   void draw(pos_buf_id pos_buffer, ind_buf_id ind_buffer, Primitive type);
 
+  // Fills triangles given directly in screen space (as after draw()'s vertex stage: clipped,
+  // divided, viewport applied) with rasterize_triangle, or rasterize_triangle_msaa and the resolve.
+  // For tests and the grader's drivers, which hand a rasterization task its exact input.
+  void draw_screen_triangles(const std::vector<Triangle>& triangles);
+
   std::vector<Eigen::Vector3f>& frame_buffer() { return frame_buf; }
   const std::vector<Eigen::Vector3f>& frame_buffer() const { return frame_buf; }
   const std::vector<float>& depth_buffer() const { return depth_buf; }
