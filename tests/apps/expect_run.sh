@@ -24,7 +24,8 @@ stderr_regex=""
 pngs=()
 drawn=()
 only=""
-env_args=()
+env_args=()  # env(1) wants its -u options before the assignments
+set_args=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --status) status_expected=$2; shift 2 ;;
@@ -34,7 +35,7 @@ while [[ $# -gt 0 ]]; do
     --png) pngs+=("$2"); shift 2 ;;
     --drawn) pngs+=("$2"); drawn+=("$2"); shift 2 ;;
     --only) only=$2; shift 2 ;;
-    --set) env_args+=("$2"); shift 2 ;;
+    --set) set_args+=("$2"); shift 2 ;;
     --unset) env_args+=("-u" "$2"); shift 2 ;;
     --) shift; break ;;
     *) echo "expect_run.sh: unknown option $1" >&2; exit 2 ;;
@@ -45,7 +46,7 @@ done
 work=$(mktemp -d "${TMPDIR:-/tmp}/expect_run.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
-(cd "$work" && exec env "${env_args[@]}" "$@" >"$work/.stdout" 2>"$work/.stderr" </dev/null)
+(cd "$work" && exec env "${env_args[@]}" "${set_args[@]}" "$@" >"$work/.stdout" 2>"$work/.stderr" </dev/null)
 status=$?
 
 problems=()
@@ -88,8 +89,8 @@ if [[ ${#problems[@]} -eq 0 ]]; then
   exit 0
 fi
 echo "FAILED: $*"
-if [[ ${#env_args[@]} -gt 0 ]]; then
-  echo "  in an empty working directory, with env ${env_args[*]}"
+if [[ $((${#env_args[@]} + ${#set_args[@]})) -gt 0 ]]; then
+  echo "  in an empty working directory, with env ${env_args[*]} ${set_args[*]}"
 else
   echo "  in an empty working directory"
 fi
