@@ -3,4 +3,4 @@ kit_assignment(a2
   UPSTREAM a1
   FILLS_TRIANGLES
   APP main.cpp
-  TESTS tests/public_tests.cpp)
+  TESTS tests/test_inside_triangle.cpp tests/test_rasterize_triangle.cpp tests/test_rasterize_triangle_msaa.cpp)
