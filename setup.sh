@@ -90,7 +90,7 @@ render() {
   fi
   step="rendering out/$image with build/bin/$app $*"
   build/bin/"$app" "$@" "out/$image" >/dev/null
-  written+=("$(pwd)/out/$image   ($app $*)")
+  written+=("$(pwd)/out/$image   ($app${*:+ $*})")
 }
 render a0_reference a0.png
 render a1_reference a1_r20.png -r 20
