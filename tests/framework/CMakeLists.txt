@@ -1,1 +1,24 @@
-# tests/framework
+# The framework's own tests (label "framework").
+#   framework_tests           the framework alone; filled triangles are not linked
+#                             (framework/fill_not_linked.cpp), wireframes are
+#   framework_pipeline_tests  tests that fill triangles, with the reference A1 and A2 tasks
+add_executable(framework_tests
+  clip_tests.cpp
+  viewport_tests.cpp
+  line_tests.cpp
+  buffer_tests.cpp
+  image_io_tests.cpp
+  triangle_tests.cpp
+  sample_pattern_tests.cpp
+  rasterizer_input_tests.cpp
+  ${KIT_ROOT}/framework/fill_not_linked.cpp)
+target_include_directories(framework_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(framework_tests PRIVATE kit_framework kit_catch_main)
+catch_discover_tests(framework_tests TEST_PREFIX "framework/" PROPERTIES LABELS "framework")
+
+add_executable(framework_pipeline_tests
+  camera_plane_tests.cpp
+  clear_tests.cpp)
+target_include_directories(framework_pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(framework_pipeline_tests PRIVATE a2_tasks_reference kit_framework kit_catch_main)
+catch_discover_tests(framework_pipeline_tests TEST_PREFIX "framework/" PROPERTIES LABELS "framework")
