@@ -44,7 +44,7 @@ void explain_empty_frame(const rasterizer& r) {
   if (explained || c.triangles_in == 0 || c.triangles_clipped_away < c.triangles_in) return;
   explained = true;
   std::fprintf(stderr,
-               "note: all %zu triangles were clipped away: they are behind the camera or beyond the far plane. "
+               "note: all %zu triangles were clipped away: they are behind the camera (or behind its near plane). "
                "Check get_projection_matrix (A1T2): its last row must be (0 0 1 0), so that w = z and points in "
                "front of the camera have w < 0; the untouched stub returns the identity, whose w = 1 puts everything "
                "behind the camera (docs/conventions.md).\n",

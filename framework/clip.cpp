@@ -13,7 +13,6 @@ clip_vertex lerp(const clip_vertex& a, const clip_vertex& b, float t) {
 }
 
 float near_distance(const Eigen::Vector4f& clip) { return clip.z() - clip.w(); }
-float far_distance(const Eigen::Vector4f& clip) { return -clip.z() - clip.w(); }
 
 namespace {
 
@@ -43,7 +42,6 @@ std::vector<clip_vertex> clip_against(const std::vector<clip_vertex>& in, Distan
 
 std::vector<clip_vertex> clip_polygon(const std::vector<clip_vertex>& polygon) {
   std::vector<clip_vertex> result = clip_against(polygon, near_distance);
-  if (result.size() >= 3) result = clip_against(result, far_distance);
   if (result.size() < 3) result.clear();
   return result;
 }

@@ -3,16 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 
 namespace rst {
 
-bool clip_segment(Eigen::Vector2f& a, Eigen::Vector2f& b, int width, int height) {
+namespace {
+
+// Liang-Barsky against [0, max_x] x [0, max_y].
+bool clip_to_box(Eigen::Vector2f& a, Eigen::Vector2f& b, float max_x, float max_y) {
   if (!a.allFinite() || !b.allFinite()) return false;
   const Eigen::Vector2f d = b - a;
   float t0 = 0.0f, t1 = 1.0f;
   // Each boundary as p * t <= q.
   const float p[4] = {-d.x(), d.x(), -d.y(), d.y()};
-  const float q[4] = {a.x(), width - a.x(), a.y(), height - a.y()};
+  const float q[4] = {a.x(), max_x - a.x(), a.y(), max_y - a.y()};
   for (int i = 0; i < 4; ++i) {
     if (p[i] == 0.0f) {
       if (q[i] < 0.0f) return false;
@@ -31,10 +35,21 @@ bool clip_segment(Eigen::Vector2f& a, Eigen::Vector2f& b, int width, int height)
   return true;
 }
 
+}  // namespace
+
+bool clip_segment(Eigen::Vector2f& a, Eigen::Vector2f& b, int width, int height) {
+  return clip_to_box(a, b, float(width), float(height));
+}
+
 void draw_line(Eigen::Vector2f a, Eigen::Vector2f b, int width, int height,
                const std::function<void(int, int)>& plot) {
-  if (!clip_segment(a, b, width, height)) return;
-  // A point on the right or top border of the image belongs to the last column or row.
+  // The same pixels whichever way the segment is given (a wireframe draws a shared edge once from
+  // each side): always walk from the lower end, or the left one on a horizontal line.
+  if (a.y() > b.y() || (a.y() == b.y() && a.x() > b.x())) std::swap(a, b);
+  // Clip to the half-open image [0, width) x [0, height): the largest float below the border, so
+  // that a line leaving through the right or top border ends in the last column or row with its
+  // other coordinate computed along the line, not clamped on its own.
+  if (!clip_to_box(a, b, std::nextafter(float(width), 0.0f), std::nextafter(float(height), 0.0f))) return;
   auto pixel = [](float v, int size) { return std::clamp(static_cast<int>(std::floor(v)), 0, size - 1); };
   int x0 = pixel(a.x(), width), y0 = pixel(a.y(), height);
   const int x1 = pixel(b.x(), width), y1 = pixel(b.y(), height);

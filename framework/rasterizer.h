@@ -24,7 +24,7 @@ struct col_buf_id { int col_id = 0; };
 // What draw() did since the last clear of the colour buffer.
 struct draw_counters {
   size_t triangles_in = 0;            // triangles handed to draw()
-  size_t triangles_clipped_away = 0;  // of those, entirely behind the near or beyond the far plane
+  size_t triangles_clipped_away = 0;  // of those, entirely behind the near plane
   size_t triangles_rasterized = 0;    // screen-space triangles after clipping (a clipped one can become 2 or 3)
 };
 
@@ -34,7 +34,7 @@ struct draw_counters {
 //    image, so the buffer is stored in the order an image file is written;
 //  - colours are RGB in 0..255;
 //  - depth in [0, 1] after the viewport, smaller is closer, the depth buffer is cleared to +inf;
-//  - triangles are clipped against the near and far planes in homogeneous coordinates.
+//  - triangles are clipped against the near plane in homogeneous coordinates.
 class rasterizer {
 public:
   rasterizer(int w, int h);

@@ -1,11 +1,11 @@
-// rst::clip_polygon: near and far clipping in homogeneous coordinates (framework/clip.h).
+// rst::clip_polygon: near-plane clipping in homogeneous coordinates (framework/clip.h).
 //
 // Vertices are made from view-space points with the lecture's projection for zNear = 1, zFar = 9
 // (n = -1, f = -9), written out here so the test does not depend on A1:
 //   w = z_view,  z_clip = (2 / (n - f)) * ((n + f) / 2 * z_view - n * f) = -1.25 * z_view - 2.25.
-// So near_distance = z - w = -2.25 * (z_view + 1) (zero at z_view = -1, the near plane) and
-// far_distance = -z - w = 0.25 * (z_view + 9) (zero at z_view = -9). x and y are passed through
-// (clip x = view x): the planes do not look at them.
+// So near_distance = z - w = -2.25 * (z_view + 1) (zero at z_view = -1, the near plane). The far
+// plane (z_view = -9) is not clipped: beyond it, NDC z < -1 and depth > 1. x and y are passed
+// through (clip x = view x): the plane does not look at them.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -43,15 +43,13 @@ bool convex_after_divide(const std::vector<rst::clip_vertex>& p) {
   return positive == 0 || negative == 0;
 }
 
-// Every vertex on the visible side of both planes; returns how many lie on the given plane.
-template <typename Distance>
-int check_inside_and_count_on(const std::vector<rst::clip_vertex>& p, Distance on_plane) {
+// Every vertex on the visible side of the near plane; returns how many lie on it.
+int check_inside_and_count_on_near(const std::vector<rst::clip_vertex>& p) {
   int on = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     INFO("vertex " << i << " clip position (" << p[i].position.transpose() << ")");
     CHECK(rst::near_distance(p[i].position) >= -tol);
-    CHECK(rst::far_distance(p[i].position) >= -tol);
-    if (std::abs(on_plane(p[i].position)) <= tol) ++on;
+    if (std::abs(rst::near_distance(p[i].position)) <= tol) ++on;
   }
   return on;
 }
@@ -87,8 +85,8 @@ TEST_CASE("clip_polygon removes a triangle wholly behind the camera or wholly ne
   SECTION("between the camera and the near plane (z_view = -0.5, near plane at -1)") {
     CHECK(rst::clip_polygon({at_view(-1, -1, -0.5f), at_view(1, -1, -0.5f), at_view(0, 1, -0.5f)}).empty());
   }
-  SECTION("beyond the far plane (z_view = -20, far plane at -9)") {
-    CHECK(rst::clip_polygon({at_view(-1, -1, -20), at_view(1, -1, -20), at_view(0, 1, -20)}).empty());
+  SECTION("beyond the far plane (z_view = -20, far plane at -9) is kept: only the near plane clips") {
+    CHECK(rst::clip_polygon({at_view(-1, -1, -20), at_view(1, -1, -20), at_view(0, 1, -20)}).size() == 3);
   }
 }
 
@@ -98,7 +96,7 @@ TEST_CASE("clip_polygon with one vertex behind the camera gives the visible quad
   // quadrilateral A, B, (B+C)/2, (A+C)/2 with the attributes at t = 1/2.
   const auto out = rst::clip_polygon({at_view(-1, -1, -3, red), at_view(1, -1, -3, green), at_view(0, 1, 1, blue)});
   REQUIRE(out.size() == 4);
-  CHECK(check_inside_and_count_on(out, rst::near_distance) == 2);
+  CHECK(check_inside_and_count_on_near(out) == 2);
   CHECK(convex_after_divide(out));
 
   const rst::clip_vertex* bc = find_view_pos(out, {0.5f, 0, -1});
@@ -120,7 +118,7 @@ TEST_CASE("clip_polygon with two vertices behind the camera gives the visible tr
   // t = 1/2: the visible part is the triangle A, (A+B)/2, (A+C)/2.
   const auto out = rst::clip_polygon({at_view(0, 1, -3, red), at_view(-1, -1, 1, green), at_view(1, -1, 1, blue)});
   REQUIRE(out.size() == 3);
-  CHECK(check_inside_and_count_on(out, rst::near_distance) == 2);
+  CHECK(check_inside_and_count_on_near(out) == 2);
   CHECK(convex_after_divide(out));
   const rst::clip_vertex* ab = find_view_pos(out, {-0.5f, 0, -1});
   const rst::clip_vertex* ac = find_view_pos(out, {0.5f, 0, -1});
@@ -130,34 +128,18 @@ TEST_CASE("clip_polygon with two vertices behind the camera gives the visible tr
   CHECK((ac->color - Eigen::Vector3f(127.5f, 0, 127.5f)).norm() <= tol);
 }
 
-TEST_CASE("clip_polygon cuts at the far plane the same way", "[clip]") {
-  // A and B at z_view = -5, C at -13 beyond the far plane (-9): B-C and C-A reach -9 at t = 1/2.
-  const auto out = rst::clip_polygon({at_view(-1, -1, -5, red), at_view(1, -1, -5, green), at_view(0, 1, -13, blue)});
-  REQUIRE(out.size() == 4);
-  CHECK(check_inside_and_count_on(out, rst::far_distance) == 2);
-  CHECK(convex_after_divide(out));
-  const rst::clip_vertex* bc = find_view_pos(out, {0.5f, 0, -9});
-  REQUIRE(bc != nullptr);
-  CHECK(bc->position.w() == Approx(-9).margin(tol));
-  CHECK((bc->color - Eigen::Vector3f(0, 127.5f, 127.5f)).norm() <= tol);
-}
-
-TEST_CASE("clip_polygon against both planes at once gives a pentagon", "[clip]") {
+TEST_CASE("clip_polygon with a vertex behind the camera and one beyond the far plane gives a quadrilateral", "[clip]") {
   // A in between (z = -5), B behind the camera (+1), C beyond the far plane (-20): the near plane
-  // cuts A-B and B-C, the far plane cuts the remaining B-C piece and C-A: five vertices.
+  // cuts A-B and B-C; the far plane cuts nothing (it is not clipped), so four vertices remain.
   const auto out = rst::clip_polygon({at_view(0, 1, -5), at_view(-1, 0, 1), at_view(1, -1, -20)});
-  REQUIRE(out.size() == 5);
-  CHECK(check_inside_and_count_on(out, rst::near_distance) == 2);
-  CHECK(check_inside_and_count_on(out, rst::far_distance) == 2);
+  REQUIRE(out.size() == 4);
+  CHECK(check_inside_and_count_on_near(out) == 2);
   CHECK(convex_after_divide(out));
 }
 
-TEST_CASE("near_distance and far_distance follow the lecture's matrix", "[clip]") {
+TEST_CASE("near_distance follows the lecture's matrix", "[clip]") {
   // In front of the near plane is z - w >= 0; behind the camera (w > 0) is always outside.
   CHECK(rst::near_distance(at_view(0, 0, -2).position) > 0);
   CHECK(rst::near_distance(at_view(0, 0, -1).position) == Approx(0).margin(tol));
   CHECK(rst::near_distance(at_view(0, 0, 2).position) < 0);
-  CHECK(rst::far_distance(at_view(0, 0, -8).position) > 0);
-  CHECK(rst::far_distance(at_view(0, 0, -9).position) == Approx(0).margin(tol));
-  CHECK(rst::far_distance(at_view(0, 0, -10).position) < 0);
 }

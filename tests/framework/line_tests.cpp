@@ -93,12 +93,11 @@ TEST_CASE("draw_line gives the same pixels in both directions (lines without tie
   }
 }
 
-// Known framework defect: when the ideal line passes exactly half-way between two pixels,
-// Bresenham's error term breaks the tie towards the start point's side, so a wireframe edge
-// shared by two counter-clockwise triangles (drawn once in each direction) gets two different
-// pixel sets. Normalising the direction before stepping (always start from the lower end) fixes
-// it. Tagged !mayfail until framework/line.cpp does.
-TEST_CASE("draw_line gives the same pixels in both directions (half-way ties)", "[line][!mayfail]") {
+// When the ideal line passes exactly half-way between two pixels, Bresenham's error term breaks
+// the tie towards the start point's side, so a wireframe edge shared by two counter-clockwise
+// triangles (drawn once in each direction) would get two different pixel sets. draw_line
+// normalises the direction before stepping (it always starts from the lower end).
+TEST_CASE("draw_line gives the same pixels in both directions (half-way ties)", "[line]") {
   // Pixel (0, 0) to pixel (2, 1): the middle column x = 1 is exactly half-way between rows 0 and 1.
   const drawn forward = line({0.5f, 0.5f}, {2.5f, 1.5f}), backward = line({2.5f, 1.5f}, {0.5f, 0.5f});
   INFO("forward:\n" << picture(forward.pixels) << "backward:\n" << picture(backward.pixels));
@@ -165,4 +164,16 @@ TEST_CASE("clip_segment clips to [0, width] x [0, height]", "[line]") {
     Eigen::Vector2f a(0, 1), b(0, 10);
     CHECK(rst::clip_segment(a, b, W, H));
   }
+}
+
+TEST_CASE("a line leaving through the top-right corner ends in the corner pixel, without a kink", "[line]") {
+  // From (4, 0) at 45 degrees the line leaves the 16 x 12 image exactly at the corner (16, 12):
+  // every pixel is on the diagonal x = y + 4, the last one (15, 11). Clamping x and y on their own
+  // at the border would end it at (15, 11) after a sideways step, or at (16 -> 15, 12 -> 11) with a
+  // doubled pixel.
+  const drawn d = line({4.0f, 0.0f}, {40.0f, 36.0f});
+  pixel_set expected;
+  for (int y = 0; y < H; ++y) expected.emplace(y + 4, y);
+  check_pixels(d, expected);
+  check_connected(d);
 }

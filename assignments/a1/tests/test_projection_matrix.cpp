@@ -80,8 +80,8 @@ std::string diagnose_projection(const Eigen::Matrix4f& m, const projection_call&
   const double half = c.fov * M_PI / 360.0;
   if (close_ratio(rx, -1) && close_ratio(ry, -1))
     out << "  Mistake: positive n and f. Your x and y have the wrong sign (the image\n"
-           "  turns by 180 degrees) and z lands beyond the far plane (NDC z < -1),\n"
-           "  where the clipper drops it. The planes are at n = -zNear = "
+           "  turns by 180 degrees) and z lands beyond the far plane (NDC z < -1).\n"
+           "  The planes are at n = -zNear = "
         << -c.zNear << "\n  and f = -zFar = " << -c.zFar << ": the camera looks down -z.\n";
   else if (close_ratio(std::abs(rx), std::tan(half) / std::tan(2 * half)) &&
            close_ratio(std::abs(ry), std::tan(half) / std::tan(2 * half)))

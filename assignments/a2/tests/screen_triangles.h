@@ -13,8 +13,8 @@
 //   For a vertex (x, y, d), the matrix gives the clip-space point
 //       (1 - 2x / width,  1 - 2y / height,  2d - 1,  -1).
 //   w = -1 is negative, which this kit reads as "in front of the camera" (the lecture's matrix
-//   gives w = z_view, and the camera looks down -z). The near and far planes keep every vertex
-//   with 0 <= d <= 1 (z - w = 2d >= 0 and -z - w = 2 - 2d >= 0), so nothing is clipped.
+//   gives w = z_view, and the camera looks down -z). The near plane keeps every vertex with
+//   d >= 0 (z - w = 2d >= 0), so nothing is clipped.
 //   Dividing by w = -1 gives NDC (2x / width - 1, 2y / height - 1, 1 - 2d), and the viewport maps
 //   that back to screen position (x, y) and depth (1 - z_ndc) / 2 = d.
 //

@@ -4,12 +4,12 @@
 // API, reading pixels back, and small ASCII rasters for failure messages.
 //
 // How a screen-space triangle reaches the rasterizer unchanged: the pipeline computes
-// clip = projection * view * model * (x, y, z, 1), clips against the near plane (z - w >= 0) and
-// the far plane (-z - w >= 0), divides by w and applies the viewport. With identity model and view
+// clip = projection * view * model * (x, y, z, 1), clips against the near plane (z - w >= 0),
+// divides by w and applies the viewport. With identity model and view
 // and projection = diag(-1, -1, -1, -1), a loaded position p becomes clip = (-p, -1): w = -1 is
 // "in front of the camera" (this kit's w is the view-space z, negative in front; an identity
-// projection would give w = +1, which the near plane rejects as behind the camera), the planes
-// become -1 <= p.z <= 1, and the divide gives NDC = p. So we load NDC positions:
+// projection would give w = +1, which the near plane rejects as behind the camera), the near
+// plane becomes p.z <= 1, and the divide gives NDC = p. So we load NDC positions:
 //   ndc.x = 2 * sx / width - 1,  ndc.y = 2 * sy / height - 1,  ndc.z = 1 - 2 * depth,
 // the inverse of the viewport (framework/viewport.h). With power-of-two image sizes and screen
 // coordinates that are multiples of 1/16 every step is exact in float, so a vertex put at
