@@ -3,3 +3,4 @@
 add_subdirectory(framework)
 add_subdirectory(reference)
 add_subdirectory(apps)
+add_subdirectory(grader)

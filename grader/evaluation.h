@@ -1,0 +1,45 @@
+#pragma once
+
+// Comparing a driver's raw outputs with the reference's: the trusted side of grading.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "test_spec.h"
+
+namespace grader {
+
+// A classic mistake as a model (docs/grader.md): the reference driver run on `input` (a
+// transformed copy of the test's input), or, when `input` is null, a transformation of the
+// reference's output that evaluate() applies itself.
+struct mistake_model {
+  std::string id;           // "depth_reversed", "rotated_180", ...
+  std::string description;  // the sentence a student reads: what the mistake is and how to fix it
+  nlohmann::json input;     // null: no reference run needed
+};
+
+// The mistakes worth checking for this test (by its tasks and input kind).
+std::vector<mistake_model> mistakes_for(const test_spec& test);
+
+struct image_triple {  // PNG files written into the report folder
+  std::filesystem::path yours, expected, difference;
+};
+
+struct evaluation {
+  double fraction = 0;             // in [0, 1]; the score is fraction * points
+  std::string message;             // numbers, ASCII rasters for tiny cases, what went wrong
+  std::optional<std::string> mistake;  // the id of the recognised mistake, if any
+  std::vector<image_triple> images;
+};
+
+// student_out / expected_out: the folders the driver wrote. mistake_outs[i] holds the reference
+// driver's outputs for mistakes[i] (empty path for output-only models). Images for the report go
+// into image_dir, named after the test id. Never throws for bad student output: a missing file,
+// a wrong size, NaN, malformed JSON are a failed test with a message that says which.
+evaluation evaluate(const test_spec& test, const std::filesystem::path& student_out,
+                    const std::filesystem::path& expected_out, const std::vector<mistake_model>& mistakes,
+                    const std::vector<std::filesystem::path>& mistake_outs, const std::filesystem::path& image_dir);
+
+}  // namespace grader

@@ -1,0 +1,35 @@
+#pragma once
+
+// What grading one submission produced, before it is written as results.json and report.html.
+
+#include <string>
+#include <vector>
+
+#include "evaluation.h"
+#include "test_spec.h"
+
+namespace grader {
+
+struct test_result {
+  test_spec spec;
+  double score = 0;      // points earned
+  std::string status;    // "passed" (full score) or "failed"
+  std::string output;    // the feedback a student reads (run failures say what happened)
+  std::optional<std::string> mistake;
+  std::vector<image_triple> images;
+  double wall_s = 0, cpu_s = 0;
+};
+
+struct grading_result {
+  std::string assignment;
+  std::string submission;                  // as given on the command line
+  std::vector<std::string> unknown_files;  // in the submission, ignored
+  std::vector<std::string> missing_files;  // task files not in it: the untouched stub was used
+  std::string build_log;                   // compiler output (trimmed)
+  bool build_ok = false;
+  std::string sandbox;                     // "bubblewrap" or "rlimits"
+  double execution_time = 0;               // seconds, the whole grading
+  std::vector<test_result> tests;
+};
+
+}  // namespace grader

@@ -1,0 +1,47 @@
+#pragma once
+
+// A grader test, as written in a test file (docs/grader.md). Tests are data: an instructor adds a
+// test by adding a file under grader/tests/<assignment>/ (or a folder given with --tests).
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace grader {
+
+// Gradescope's visibility values.
+enum class visibility { visible, hidden, after_due_date, after_published };
+std::string to_string(visibility v);
+
+struct metric_spec {
+  std::string kind;          // "matrix", "coverage", "image", "boolean", "values"
+  double full_credit_at = 0;   // errors up to this: full credit
+  double zero_credit_at = 1;   // errors from this on: no credit; linear in between
+  nlohmann::json params;     // the rest of the metric object (tolerances, thresholds, ...)
+};
+
+struct test_spec {
+  std::filesystem::path file;  // where it was read from
+  std::string assignment;      // "a0", "a1", "a2": the folder it lives in
+  std::string id;              // unique within the assignment
+  std::string name;            // shown to students; starts with the task id
+  std::vector<std::string> tasks;  // task ids it exercises, e.g. {"A2T2"}
+  double points = 0;
+  grader::visibility visibility = visibility::hidden;
+  double time_limit_s = 10;
+  nlohmann::json input;        // handed to the driver as is (plus "id"); never holds expectations
+  metric_spec metric;
+};
+
+// A test file that cannot be used; the message names the file, the field and what was expected.
+struct spec_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+test_spec load_test(const std::filesystem::path& file, const std::string& assignment);
+// Every *.json under each folder (sorted by file name), for one assignment; ids must be unique.
+std::vector<test_spec> load_tests(const std::vector<std::filesystem::path>& folders, const std::string& assignment);
+
+}  // namespace grader

@@ -1,0 +1,3 @@
+# Tests of the grader.
+add_subdirectory(evaluation)
+add_subdirectory(cli)
