@@ -42,4 +42,11 @@ evaluation evaluate(const test_spec& test, const std::filesystem::path& student_
                     const std::filesystem::path& expected_out, const std::vector<mistake_model>& mistakes,
                     const std::vector<std::filesystem::path>& mistake_outs, const std::filesystem::path& image_dir);
 
+// Added by the evaluation side. A test of input kind "build" (the rubric's "submission format"
+// row) runs no driver: it passes, with full credit, exactly when every task file of the submission
+// compiled and the drivers linked. The infrastructure calls this for such tests instead of
+// evaluate() (which answers a build test with fraction 0 and a message saying so).
+evaluation evaluate_build(const test_spec& test, bool build_ok, const std::string& build_log);
+inline bool is_build_test(const test_spec& test) { return test.input.value("kind", "") == "build"; }
+
 }  // namespace grader

@@ -16,7 +16,7 @@ enum class visibility { visible, hidden, after_due_date, after_published };
 std::string to_string(visibility v);
 
 struct metric_spec {
-  std::string kind;          // "matrix", "coverage", "image", "boolean", "values"
+  std::string kind;          // "matrix", "coverage", "image", "boolean", "values", "throws", "build"
   double full_credit_at = 0;   // errors up to this: full credit
   double zero_credit_at = 1;   // errors from this on: no credit; linear in between
   nlohmann::json params;     // the rest of the metric object (tolerances, thresholds, ...)
@@ -33,6 +33,11 @@ struct test_spec {
   double time_limit_s = 10;
   nlohmann::json input;        // handed to the driver as is (plus "id"); never holds expectations
   metric_spec metric;
+  // Added by the evaluation side (optional in a file): the handout's rubric row the test scores
+  // ("A2T2 coverage", "A2T2 z-buffer", "format", ...; default: the first task id, or "format" for
+  // a build test), and whether its points are bonus (on top of the assignment's maximum).
+  std::string rubric;
+  bool bonus = false;
 };
 
 // A test file that cannot be used; the message names the file, the field and what was expected.

@@ -1,1 +1,16 @@
-# grader/evaluation
+# grader_evaluation: the trusted side of grading. Test files (../test_spec.cpp), reading a driver's
+# outputs, the metrics, the classic mistakes and the feedback (messages, ASCII rasters, PNG triples).
+add_library(grader_evaluation STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/../test_spec.cpp
+  functions.cpp
+  outputs.cpp
+  geometry.cpp
+  metric_matrix.cpp
+  metric_boolean.cpp
+  metric_coverage.cpp
+  metric_image.cpp
+  feedback.cpp
+  mistakes.cpp
+  evaluate.cpp)
+target_include_directories(grader_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(grader_evaluation PUBLIC nlohmann_json::nlohmann_json kit_framework)

@@ -1,0 +1,202 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "call_results.h"
+#include "evaluation.h"
+#include "feedback.h"
+#include "geometry.h"
+#include "metric.h"
+#include "metric_boolean.h"
+#include "metric_coverage.h"
+#include "metric_image.h"
+#include "metric_matrix.h"
+#include "mistakes.h"
+#include "outputs.h"
+
+namespace grader {
+
+namespace {
+
+using nlohmann::json;
+
+// The triangles a coverage comparison classifies pixels from: the test's own (screen_triangles)
+// or those the reference rasterized (a scene).
+std::vector<screen_triangle> geometry_of(const json& input, const driver_output& reference) {
+  std::vector<screen_triangle> tris;
+  std::string error;
+  if (input.value("kind", "") == "screen_triangles") {
+    parse_triangles(input["triangles"], tris, error);
+    return tris;
+  }
+  return reference.screen_triangles;
+}
+
+metric_outcome compare(const test_spec& t, const driver_output& yours, const driver_output& expected,
+                       const std::vector<screen_triangle>& geometry, bool check_geometry, bool check_depth) {
+  const std::string& kind = t.metric.kind;
+  if (kind == "matrix" || kind == "values")
+    return compare_numbers(t, call_results(yours.doc), call_results(expected.doc));
+  if (kind == "boolean") return compare_booleans(t, call_results(yours.doc), call_results(expected.doc));
+  if (kind == "throws") return compare_throws(t, call_results(yours.doc), call_results(expected.doc));
+  if (kind == "coverage") {
+    const coverage_map map =
+        classify(geometry, expected.image->width, expected.image->height, t.input.value("samples", 1),
+                 param(t.metric, "ambiguous_distance", 1e-3), param(t.metric, "depth_tie", 1e-5));
+    return compare_coverage(t, *yours.image, *expected.image, map, check_geometry, check_depth);
+  }
+  if (kind == "image") return compare_image(t, *yours.image, *expected.image);
+  metric_outcome out;
+  out.errors = 1;
+  out.summary = "the metric \"" + kind + "\" is unknown";
+  return out;
+}
+
+bool all_black(const image_data& img) {
+  return std::all_of(img.color.begin(), img.color.end(), [](float c) { return c <= 0.5f; });
+}
+
+// A model that shows nothing (a black picture, every answer false or 0) cannot be told from work
+// not done yet: it never names a mistake.
+bool empty_output(const driver_output& o) {
+  if (o.image) return all_black(*o.image);
+  if (!o.doc.contains("results")) return true;
+  for (const json& r : o.doc["results"]) {
+    if (!r.contains("value")) continue;
+    const json& v = r["value"];
+    if (!(v == false || v == 0)) return false;
+  }
+  return true;
+}
+
+std::string hint_for_exception(const std::string& what) {
+  if (what.find("get_index") != std::string::npos || what.find("get_sample_index") != std::string::npos)
+    return "\nThe loops visit a pixel outside the image: clamp the bounding box to [0, width - 1] x [0, height - 1].";
+  if (what.find("set_projection") != std::string::npos || what.find("set_model") != std::string::npos)
+    return "\nA matrix has a NaN or infinite entry: look for a division by zero (or tan(90 degrees)).";
+  return "";
+}
+
+std::string nothing_drawn_hint(const test_spec& t) {
+  if (t.input.value("kind", "") == "scene" && t.input.value("primitive", "") == "line")
+    return "Nothing was drawn. If your projection is still the identity (the stub), or its last row is not "
+           "(0 0 1 0), every point has w >= 0, which is behind the camera, and the triangle is clipped away.";
+  return "Nothing was drawn: is the function still the stub? A covered pixel is drawn when its depth is less "
+         "than depth_buf[get_index(x, y)], which starts at +inf.";
+}
+
+std::string credit_line(const test_spec& t, double fraction) {
+  return fmt::format("Credit {:.0f}% of {} point{} (full credit up to {} errors, none from {}).", fraction * 100,
+                     t.points, t.points == 1 ? "" : "s", t.metric.full_credit_at, t.metric.zero_credit_at);
+}
+
+}  // namespace
+
+evaluation evaluate_build(const test_spec& test, bool build_ok, const std::string& build_log) {
+  evaluation ev;
+  ev.fraction = build_ok ? 1 : 0;
+  ev.message = build_ok ? "Your files compile and link with the kit's build and declarations."
+                        : "Your files do not build with the kit (the compiler's messages are below). Keep the "
+                          "declarations of the stubs unchanged, and edit only the task files.\n" +
+                              build_log;
+  return ev;
+}
+
+evaluation evaluate(const test_spec& test, const std::filesystem::path& student_out,
+                    const std::filesystem::path& expected_out, const std::vector<mistake_model>& mistakes,
+                    const std::vector<std::filesystem::path>& mistake_outs, const std::filesystem::path& image_dir) {
+  evaluation ev;
+  try {
+    if (is_build_test(test)) {
+      ev.message = "This test is scored from the build (evaluate_build), not from a driver's outputs.";
+      return ev;
+    }
+    const read_result expected = read_output(expected_out, test);
+    if (!expected.output || expected.output->threw) {
+      ev.message = "The grader could not use the reference's outputs for this test (" +
+                   (expected.output ? "the reference threw: " + *expected.output->threw : expected.error) +
+                   "). This is a fault of the grader, not of your code; please tell your instructor.";
+      return ev;
+    }
+    const read_result yours = read_output(student_out, test);
+    if (!yours.output) {
+      ev.message = "Your program's output cannot be used: " + yours.error + ".";
+      return ev;
+    }
+    if (yours.output->threw) {
+      ev.message = "Your code threw an exception: " + *yours.output->threw + hint_for_exception(*yours.output->threw);
+      return ev;
+    }
+    const driver_output& e = *expected.output;
+    const driver_output& y = *yours.output;
+    const std::vector<screen_triangle> geometry = geometry_of(test.input, e);
+    const metric_outcome outcome = compare(test, y, e, geometry, true, true);
+    ev.fraction = credit(outcome.errors, test.metric);
+    std::string message = outcome.summary + ".\n" + credit_line(test, ev.fraction) + "\n";
+    if (ev.fraction < 1) {
+      message += outcome.details;
+      if (y.image && all_black(*y.image) && !all_black(*e.image)) message += nothing_drawn_hint(test) + "\n";
+    } else if (outcome.details.find("note:") != std::string::npos) {
+      message += outcome.details;
+    }
+
+    if (ev.fraction < 1) {
+      double best = 0;
+      const mistake_model* named = nullptr;
+      for (size_t i = 0; i < mistakes.size(); ++i) {
+        std::optional<driver_output> model;
+        bool from_reference = false;
+        if (mistakes[i].input.is_null()) {
+          model = output_model(mistakes[i], test, e);
+        } else if (i < mistake_outs.size() && !mistake_outs[i].empty()) {
+          read_result r = read_output(mistake_outs[i], test);
+          if (r.output && !r.output->threw) model = std::move(r.output);
+          from_reference = true;
+        }
+        if (!model || empty_output(*model)) continue;
+        const std::vector<screen_triangle> model_geometry =
+            from_reference ? geometry_of(mistakes[i].input, *model) : geometry;
+        // A model that the test cannot tell from the right answer names nothing.
+        if (credit(compare(test, *model, e, geometry, false, false).errors, test.metric) >= 1) continue;
+        const double errors = compare(test, y, *model, model_geometry, from_reference, false).errors;
+        if (errors <= test.metric.full_credit_at && (!named || errors < best)) {
+          named = &mistakes[i];
+          best = errors;
+        }
+      }
+      if (named) {
+        ev.mistake = named->id;
+        message += "Mistake (" + named->id + "): " + named->description + "\n";
+      }
+    }
+
+    if (ev.fraction < 1 && outcome.pixels && y.image) {
+      std::vector<Eigen::Vector3d> palette;
+      for (const screen_triangle& t : geometry) palette.push_back(t.color);
+      if (palette.empty()) palette.push_back(Eigen::Vector3d(255, 255, 255));
+      if (ascii_sized(e.image->width, e.image->height)) {
+        message += ascii_triple(*y.image, *e.image, *outcome.pixels, palette);
+      } else if (!image_dir.empty()) {
+        std::string error;
+        if (auto triple = write_png_triple(image_dir, test.id, *y.image, *e.image, *outcome.pixels, error)) {
+          ev.images.push_back(*triple);
+          message += std::string("Pictures: yours, expected, difference (") + legend_png + ").\n";
+        } else {
+          message += "(the pictures could not be written: " + error + ")\n";
+        }
+      }
+    }
+    ev.message = message;
+  } catch (const std::exception& ex) {
+    ev.fraction = 0;
+    ev.mistake.reset();
+    ev.message = std::string("The grader failed while comparing this test's outputs (") + ex.what() +
+                 "). This is a fault of the grader; please tell your instructor.";
+  } catch (...) {
+    ev.fraction = 0;
+    ev.message = "The grader failed while comparing this test's outputs. Please tell your instructor.";
+  }
+  return ev;
+}
+
+}  // namespace grader

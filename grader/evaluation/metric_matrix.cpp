@@ -1,0 +1,170 @@
+#include "metric_matrix.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+namespace grader {
+
+namespace {
+
+using nlohmann::json;
+
+// Flattens numbers (null, as NaN is written, becomes NaN); `shape` describes the nesting.
+void flatten(const json& j, std::vector<double>& out, std::string& shape) {
+  if (j.is_array()) {
+    shape += "[" + std::to_string(j.size());
+    for (const json& x : j) flatten(x, out, shape);
+    shape += "]";
+  } else if (j.is_number()) {
+    out.push_back(j.get<double>());
+  } else if (j.is_boolean()) {
+    out.push_back(j.get<bool>() ? 1 : 0);
+  } else {
+    out.push_back(std::numeric_limits<double>::quiet_NaN());
+  }
+}
+
+std::string number(double x) {
+  if (std::isnan(x)) return "NaN";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  if (std::abs(x) < 5e-7) x = 0;
+  return fmt::format("{:.6g}", x);
+}
+
+bool is_matrix(const json& j) { return j.is_array() && !j.empty() && j[0].is_array(); }
+
+// Rows of yours | expected, '*' after a differing entry.
+std::string show_matrices(const json& yours, const json& expected, const std::vector<bool>& bad) {
+  std::string out;
+  const size_t rows = expected.size(), cols = expected[0].size();
+  size_t k = 0;
+  out += fmt::format("      {:<{}}  expected\n", "yours", cols * 11 + 2);
+  for (size_t r = 0; r < rows; ++r) {
+    std::string a = "    [", b = "[";
+    for (size_t c = 0; c < cols; ++c, ++k) {
+      double y = std::numeric_limits<double>::quiet_NaN();
+      if (r < yours.size() && yours[r].is_array() && c < yours[r].size() && yours[r][c].is_number())
+        y = yours[r][c].get<double>();
+      a += fmt::format("{:>10}{}", number(y), k < bad.size() && bad[k] ? "*" : " ");
+      b += fmt::format("{:>10} ", expected[r][c].is_number() ? number(expected[r][c].get<double>()) : "NaN");
+    }
+    out += a + "]  " + b + "]\n";
+  }
+  return out;
+}
+
+std::string show_values(const std::vector<double>& v, size_t limit = 12) {
+  std::string out = "(";
+  for (size_t i = 0; i < v.size() && i < limit; ++i) out += (i ? ", " : "") + number(v[i]);
+  if (v.size() > limit) out += fmt::format(", ... {} values", v.size());
+  return out + ")";
+}
+
+}  // namespace
+
+metric_outcome compare_numbers(const test_spec& test, const std::vector<call_result>& yours,
+                               const std::vector<call_result>& expected) {
+  const double abs_tol = param(test.metric, "abs_tolerance", 1e-5);
+  const double rel_tol = param(test.metric, "rel_tolerance", 1e-4);
+  const bool scale_ok = test.metric.params.value("homogeneous_scale", false);
+  const bool matrix = test.metric.kind == "matrix";
+  metric_outcome out;
+  size_t entries = 0, wrong_calls = 0, shown = 0;
+  std::string details;
+  for (size_t i = 0; i < expected.size(); ++i) {
+    const call_result& e = expected[i];
+    const call_result& y = yours[i];
+    std::vector<double> ev, yv;
+    std::string es, ys;
+    if (!e.threw) flatten(e.value, ev, es);
+    entries += std::max<size_t>(1, ev.size());
+    std::string problem;
+    std::vector<bool> bad;
+    double errors = 0;
+    if (e.threw && y.threw) continue;
+    if (e.threw) {
+      errors = 1;
+      problem = "it returned a value; the reference throws here (" + e.message + ")";
+    } else if (y.threw) {
+      errors = double(std::max<size_t>(1, ev.size()));
+      problem = "your code threw an exception: " + y.message;
+    } else {
+      flatten(y.value, yv, ys);
+      if (ys != es || yv.size() != ev.size()) {
+        errors = double(std::max<size_t>(1, ev.size()));
+        problem = fmt::format("the result has the wrong shape: {} numbers, expected {}", yv.size(), ev.size());
+      } else {
+        double s = 1;
+        if (scale_ok) {
+          double ee = 0, ye = 0;
+          for (size_t k = 0; k < ev.size(); ++k) {
+            ee += ev[k] * ev[k];
+            ye += yv[k] * ev[k];
+          }
+          if (ee > 0 && std::isfinite(ye) && ye / ee > 0) s = ye / ee;
+        }
+        bad.assign(ev.size(), false);
+        for (size_t k = 0; k < ev.size(); ++k) {
+          const double target = s * ev[k];
+          if (!std::isfinite(yv[k]) || std::abs(yv[k] - target) > s * abs_tol + rel_tol * std::abs(target)) {
+            bad[k] = true;
+            ++errors;
+          }
+        }
+        if (errors > 0)
+          problem = fmt::format("{} of {} {} differ{}", errors, ev.size(), matrix ? "entries" : "values",
+                                scale_ok ? " (any positive multiple of the expected matrix is accepted)" : "");
+        for (size_t k = 0; k < yv.size(); ++k)
+          if (!std::isfinite(yv[k])) {
+            problem += "; your result has a NaN or infinite entry (null in output.json)";
+            break;
+          }
+      }
+    }
+    if (errors == 0) continue;
+    out.errors += errors;
+    ++wrong_calls;
+    if (shown++ >= 4) continue;
+    details += "  " + show_call(test.input, i) + ": " + problem + "\n";
+    if (!e.threw && !y.threw && !yv.empty() && yv.size() == ev.size()) {
+      if (is_matrix(e.value) && e.value.size() <= 12) {  // a matrix, or a list of points
+        details += show_matrices(y.value, e.value, bad);
+      } else if (ev.size() <= 12) {
+        details += "    yours:    " + show_values(yv) + "\n    expected: " + show_values(ev) + "\n";
+      } else {
+        size_t listed = 0;
+        for (size_t k = 0; k < ev.size() && listed < 6; ++k)
+          if (bad[k]) {
+            details += fmt::format("    value {}: yours {}, expected {}\n", k, number(yv[k]), number(ev[k]));
+            ++listed;
+          }
+      }
+    } else if (!e.threw && !ev.empty() && ev.size() <= 16) {
+      details += "    expected: " + show_values(ev, 16) + "\n";
+    }
+  }
+  if (shown > 4) details += fmt::format("  ... and {} more calls that differ\n", shown - 4);
+  out.summary =
+      wrong_calls == 0
+          ? fmt::format("all {} calls match (tolerance {} + {} x |expected|)", expected.size(), abs_tol, rel_tol)
+          : fmt::format("{} of {} calls differ: {} wrong {} (tolerance {} + {} x |expected|)", wrong_calls,
+                        expected.size(), out.errors, matrix ? "entries" : "values", abs_tol, rel_tol);
+  out.details = details;
+  return out;
+}
+
+std::string show_call(const nlohmann::json& input, size_t i) {
+  const std::string f = input.value("function", "?");
+  const json& args = call_args(input, i);
+  std::string s = f + "(";
+  for (size_t k = 0; k < args.size(); ++k) {
+    std::string a = args[k].dump();
+    if (a.size() > 60) a = a.substr(0, 57) + "...";
+    s += (k ? ", " : "") + a;
+  }
+  return s + ")";
+}
+
+}  // namespace grader

@@ -1,0 +1,305 @@
+#include "mistakes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "call_results.h"
+#include "functions.h"
+
+namespace grader {
+
+namespace {
+
+using nlohmann::json;
+
+const char* const kPositiveNearFar =
+    "This is the projection built with n = zNear and f = zFar (positive): the camera looks down -z, so the near and "
+    "far planes are at n = -zNear and f = -zFar, both negative. With positive n and f, x and y come out with the "
+    "wrong sign: the picture is turned by 180 degrees.";
+const char* const kPositiveNearFarImage =
+    "Your picture is the expected one turned by 180 degrees: the projection was built with n = zNear and f = zFar "
+    "(positive). The camera looks down -z: use n = -zNear and f = -zFar.";
+const char* const kDegrees =
+    "This is what the angle gives when it is taken as radians: std::cos and std::sin take radians, and the angle is "
+    "in degrees. Convert it: angle * M_PI / 180.";
+const char* const kDegreesFov =
+    "This is the projection with eye_fov taken as radians: std::tan takes radians, and eye_fov is in degrees. Use "
+    "t = tan(eye_fov / 2 * M_PI / 180) * |n|.";
+const char* const kTransposed =
+    "This is the rotation by -angle (the transposed matrix): the minus sign is on the wrong sin. Counter-clockwise "
+    "is [cos -sin; sin cos].";
+const char* const kClockwise =
+    "This is what a one-sided inside test gives: clockwise triangles are rejected. A point is inside when the three "
+    "edge tests have the same sign, all positive (counter-clockwise) or all negative (clockwise).";
+const char* const kHalfPixel =
+    "This is what sampling at the pixel corner (x, y) instead of its centre (x + 0.5, y + 0.5) gives: the "
+    "triangles move by half a pixel. Sample at the centre, and do not truncate the sample position to int.";
+const char* const kDepthReversed =
+    "This is the picture with the depth order inverted: the farther triangle wins. In this kit smaller depth is "
+    "closer and the depth buffer starts at +inf: draw when depth < depth_buf[get_index(x, y)].";
+const char* const kBlackEdges =
+    "This is per-triangle blending (\"black edges\"): one depth and one colour per pixel, the colour scaled by the "
+    "covered fraction, which mixes in the black background, also along edges that two triangles share. Keep a "
+    "depth and a colour per sample (sample_depth, set_sample).";
+
+bool has_task(const test_spec& t, const std::string& task) {
+  return std::find(t.tasks.begin(), t.tasks.end(), task) != t.tasks.end();
+}
+
+json with_calls(const json& input, const std::function<json(json)>& change) {
+  json out = input;
+  if (out.contains("calls"))
+    for (json& args : out["calls"]) args = change(args);
+  else
+    out["args"] = change(out["args"]);
+  return out;
+}
+
+bool clockwise(const json& v) { return triangle_from_vertices(v).signed_area() < 0; }
+bool counter_clockwise(const json& v) { return triangle_from_vertices(v).signed_area() > 0; }
+
+json degenerate(const json& v) { return json::array({v[0], v[0], v[0]}); }
+
+}  // namespace
+
+std::vector<mistake_model> mistakes_for(const test_spec& t) {
+  std::vector<mistake_model> out;
+  const std::string kind = t.input.value("kind", "");
+  if (kind == "call") {
+    const function_info* f = find_function(t.assignment, t.input.value("function", ""));
+    if (!f) return out;
+    if (f->angle_arg >= 0) {
+      bool nonzero = false;
+      const size_t n = call_count(t.input);
+      for (size_t i = 0; i < n; ++i) nonzero = nonzero || call_args(t.input, i)[f->angle_arg].get<double>() != 0;
+      if (nonzero) {
+        const int a = f->angle_arg;
+        out.push_back({"degrees_as_radians", kDegrees, with_calls(t.input, [a](json args) {
+                         args[a] = args[a].get<double>() * 180.0 / M_PI;
+                         return args;
+                       })});
+        out.push_back({"transposed_rotation", kTransposed, with_calls(t.input, [a](json args) {
+                         args[a] = -args[a].get<double>();
+                         return args;
+                       })});
+      }
+    }
+    if (f->name == "get_projection_matrix" || f->name == "project_to_ndc") {
+      out.push_back({"positive_near_far", kPositiveNearFar, nullptr});
+      out.push_back({"degrees_as_radians", kDegreesFov, nullptr});
+    }
+    if (f->name == "insideTriangle" || f->name == "count_inside" || f->name == "point_in_triangle") {
+      bool cw = false, ccw = false;
+      std::function<json(json)> change;
+      if (f->name == "point_in_triangle") {
+        auto tri = [](const json& args) {
+          return json::array({json::array({args[1][0], args[1][1], 0}), json::array({args[2][0], args[2][1], 0}),
+                              json::array({args[3][0], args[3][1], 0})});
+        };
+        change = [&cw, &ccw, tri](json args) {
+          const json v = tri(args);
+          if (clockwise(v)) {
+            cw = true;
+            args[2] = args[1];
+            args[3] = args[1];
+          } else if (counter_clockwise(v)) {
+            ccw = true;
+          }
+          return args;
+        };
+      } else if (f->name == "insideTriangle") {
+        change = [&cw, &ccw](json args) {
+          if (clockwise(args[2])) {
+            cw = true;
+            args[2] = degenerate(args[2]);
+          } else if (counter_clockwise(args[2])) {
+            ccw = true;
+          }
+          return args;
+        };
+      } else {
+        change = [&cw, &ccw](json args) {
+          for (json& v : args[2])
+            if (clockwise(v)) {
+              cw = true;
+              v = degenerate(v);
+            } else if (counter_clockwise(v)) {
+              ccw = true;
+            }
+          return args;
+        };
+      }
+      json input = with_calls(t.input, change);
+      if (cw && ccw) out.push_back({"clockwise_rejected", kClockwise, input});
+    }
+  } else if (kind == "screen_triangles") {
+    const int samples = t.input.value("samples", 1);
+    const json& tris = t.input["triangles"];
+    bool cw = false, ccw = false;
+    json kept = json::array();
+    for (const json& tri : tris) {
+      if (clockwise(tri["v"])) {
+        cw = true;
+        continue;
+      }
+      ccw = ccw || counter_clockwise(tri["v"]);
+      kept.push_back(tri);
+    }
+    if (cw && ccw) {
+      json input = t.input;
+      input["triangles"] = kept;
+      out.push_back({"clockwise_rejected", kClockwise, input});
+    }
+    if (samples == 1) {
+      json input = t.input;
+      for (json& tri : input["triangles"])
+        for (json& v : tri["v"]) {
+          v[0] = v[0].get<double>() + 0.5;
+          v[1] = v[1].get<double>() + 0.5;
+        }
+      out.push_back({"half_pixel_off", kHalfPixel, input});
+    }
+    if (tris.size() >= 2) {
+      json input = t.input;
+      for (json& tri : input["triangles"])
+        for (json& v : tri["v"]) v[2] = 1.0 - v[2].get<double>();
+      out.push_back({"depth_reversed", kDepthReversed, input});
+    }
+    if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
+  } else if (kind == "scene") {
+    const bool filled = t.input.value("primitive", "") == "triangle";
+    const int samples = t.input.value("samples", 1);
+    if (!filled) {
+      if (has_task(t, "A1T2")) out.push_back({"positive_near_far", kPositiveNearFarImage, nullptr});
+      const bool rotation_is_students = t.input.contains("rotation_axis") ? has_task(t, "A1T3") : has_task(t, "A1T1");
+      if (rotation_is_students && t.input.value("angle", 0.0) != 0) {
+        json d = t.input, tr = t.input;
+        d["angle"] = t.input["angle"].get<double>() * 180.0 / M_PI;
+        tr["angle"] = -t.input["angle"].get<double>();
+        out.push_back({"degrees_as_radians", kDegrees, d});
+        out.push_back({"transposed_rotation", kTransposed, tr});
+      }
+    } else {
+      auto transformed = [&](const char* key, json value) {
+        json input = t.input;
+        input["transform_screen"][key] = std::move(value);
+        return input;
+      };
+      out.push_back({"clockwise_rejected", kClockwise, transformed("drop_clockwise", true)});
+      if (samples == 1) out.push_back({"half_pixel_off", kHalfPixel, transformed("offset", json::array({0.5, 0.5}))});
+      if (t.input["indices"].size() >= 2)
+        out.push_back({"depth_reversed", kDepthReversed, transformed("depth_reversed", true)});
+      if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
+    }
+  }
+  return out;
+}
+
+Eigen::Matrix4d lecture_projection(double fov, double aspect, double n, double f, bool fov_as_radians) {
+  const double half = fov_as_radians ? fov / 2 : fov * M_PI / 360.0;
+  const double t = std::tan(half) * std::abs(n), b = -t, r = aspect * t, l = -r;
+  Eigen::Matrix4d persp;
+  // clang-format off
+  persp << n, 0, 0, 0,
+           0, n, 0, 0,
+           0, 0, n + f, -n * f,
+           0, 0, 1, 0;
+  // clang-format on
+  Eigen::Matrix4d scale = Eigen::Matrix4d::Identity();
+  scale.diagonal() << 2 / (r - l), 2 / (t - b), 2 / (n - f), 1;
+  Eigen::Matrix4d translate = Eigen::Matrix4d::Identity();
+  translate.block<3, 1>(0, 3) << -(r + l) / 2, -(t + b) / 2, -(n + f) / 2;
+  return scale * translate * persp;
+}
+
+image_data black_edges_image(const std::vector<screen_triangle>& triangles, int width, int height, int samples) {
+  image_data img;
+  img.width = width;
+  img.height = height;
+  img.color.assign(size_t(width) * height * 3, 0.0f);
+  img.depth.assign(size_t(width) * height, std::numeric_limits<float>::infinity());
+  const std::vector<Eigen::Vector2d> offsets = sample_offsets(samples);
+  for (const screen_triangle& t : triangles) {
+    if (t.signed_area() == 0) continue;
+    const int x0 = std::max(0, int(std::floor(std::min({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
+    const int x1 = std::min(width - 1, int(std::floor(std::max({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
+    const int y0 = std::max(0, int(std::floor(std::min({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
+    const int y1 = std::min(height - 1, int(std::floor(std::max({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        int count = 0;
+        for (const Eigen::Vector2d& o : offsets) count += t.inside(x + o.x(), y + o.y()) ? 1 : 0;
+        if (count == 0) continue;
+        // In float, as a submission stores it: two triangles at one depth tie, and the first stays.
+        const float d = float(t.depth_at(x + 0.5, y + 0.5));
+        const size_t i = img.index(x, y);
+        if (!(d < img.depth[i])) continue;
+        img.depth[i] = d;
+        for (int c = 0; c < 3; ++c) img.color[i * 3 + c] = float(t.color[c] * count / double(offsets.size()));
+      }
+  }
+  return img;
+}
+
+std::optional<driver_output> output_model(const mistake_model& model, const test_spec& test,
+                                          const driver_output& expected) {
+  if (!model.input.is_null()) return std::nullopt;
+  const std::string kind = test.input.value("kind", "");
+  driver_output out;
+  if (kind == "call" && (model.id == "positive_near_far" || model.id == "degrees_as_radians")) {
+    const std::string f = test.input.value("function", "");
+    const bool positive = model.id == "positive_near_far";
+    const std::vector<call_result> ref = call_results(expected.doc);
+    json results = json::array();
+    for (size_t i = 0; i < ref.size(); ++i) {
+      const json& a = call_args(test.input, i);
+      if (ref[i].threw) {
+        results.push_back(json{{"threw", ref[i].message}});
+        continue;
+      }
+      const double near = a[2].get<double>(), far = a[3].get<double>();
+      const Eigen::Matrix4d p = lecture_projection(a[0].get<double>(), a[1].get<double>(), positive ? near : -near,
+                                                   positive ? far : -far, !positive);
+      json value = json::array();
+      if (f == "get_projection_matrix") {
+        for (int r = 0; r < 4; ++r) value.push_back(json::array({p(r, 0), p(r, 1), p(r, 2), p(r, 3)}));
+      } else {
+        for (const json& x : a[4]) {
+          const Eigen::Vector4d c = p * Eigen::Vector4d(x[0].get<double>(), x[1].get<double>(), x[2].get<double>(), 1);
+          value.push_back(json::array({c.x() / c.w(), c.y() / c.w(), c.z() / c.w()}));
+        }
+      }
+      results.push_back(json{{"value", value}});
+    }
+    out.doc = json{{"kind", "call"}, {"results", results}};
+    return out;
+  }
+  if (!expected.image) return std::nullopt;
+  const image_data& e = *expected.image;
+  if (model.id == "positive_near_far") {
+    image_data img = e;
+    for (int y = 0; y < e.height; ++y)
+      for (int x = 0; x < e.width; ++x) {
+        const size_t to = img.index(x, y), from = e.index(e.width - 1 - x, e.height - 1 - y);
+        for (int c = 0; c < 3; ++c) img.color[to * 3 + c] = e.color[from * 3 + c];
+        img.depth[to] = e.depth[from];
+      }
+    out.doc = expected.doc;
+    out.image = std::move(img);
+    return out;
+  }
+  if (model.id == "msaa_black_edges") {
+    std::vector<screen_triangle> tris = expected.screen_triangles;
+    std::string error;
+    if (kind == "screen_triangles" && !parse_triangles(test.input["triangles"], tris, error)) return std::nullopt;
+    out.doc = expected.doc;
+    out.image = black_edges_image(tris, e.width, e.height, test.input.value("samples", 1));
+    out.screen_triangles = tris;
+    return out;
+  }
+  return std::nullopt;
+}
+
+}  // namespace grader

@@ -1,0 +1,28 @@
+#pragma once
+
+// The classic mistakes (docs/grader.md) that are a transformation of the reference's OUTPUT,
+// computed here; the others are a transformation of the INPUT, run by the reference driver
+// (mistakes_for in evaluation.h gives both).
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "evaluation.h"
+#include "outputs.h"
+
+namespace grader {
+
+// The output of an output-only model (input null) for this test, from the reference's output;
+// empty when the model does not apply.
+std::optional<driver_output> output_model(const mistake_model& model, const test_spec& test,
+                                          const driver_output& expected);
+
+// The lecture's M_ortho * M_persp->ortho with the given n and f (the reference has n = -zNear,
+// f = -zFar), t = tan(fov / 2) * |n| with the fov in degrees, or taken as radians.
+Eigen::Matrix4d lecture_projection(double fov, double aspect, double n, double f, bool fov_as_radians);
+
+// Black edges: each triangle in drawing order, each pixel it touches: one depth at the pixel
+// centre against one depth per pixel, and its colour scaled by its covered fraction of samples.
+image_data black_edges_image(const std::vector<screen_triangle>& triangles, int width, int height, int samples);
+
+}  // namespace grader

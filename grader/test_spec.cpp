@@ -1,0 +1,498 @@
+#include "test_spec.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "evaluation/functions.h"
+
+namespace grader {
+
+std::string to_string(visibility v) {
+  switch (v) {
+    case visibility::visible:
+      return "visible";
+    case visibility::hidden:
+      return "hidden";
+    case visibility::after_due_date:
+      return "after_due_date";
+    case visibility::after_published:
+      return "after_published";
+  }
+  return "hidden";
+}
+
+namespace {
+
+using nlohmann::json;
+
+// The tasks of the assignments this kit has; another assignment's tasks only need the A<n>T<k> form.
+const std::map<std::string, std::vector<std::string>>& known_tasks() {
+  static const std::map<std::string, std::vector<std::string>> tasks{
+      {"a0", {"A0T1", "A0T2", "A0T3", "A0T4", "A0T5", "A0T6", "A0T7"}},
+      {"a1", {"A1T1", "A1T2", "A1T3", "A1T4"}},
+      {"a2", {"A2T1", "A2T2", "A2T3"}},
+  };
+  return tasks;
+}
+
+// The tasks that fill triangles: one sample per pixel, and several.
+struct fill_tasks {
+  std::string single, multi;
+};
+const std::map<std::string, fill_tasks>& filling() {
+  static const std::map<std::string, fill_tasks> f{{"a2", {"A2T2", "A2T3"}}};
+  return f;
+}
+
+class checker {
+ public:
+  explicit checker(std::filesystem::path file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw spec_error(file_.string() + ": " + (field.empty() ? "" : "\"" + field + "\": ") + what);
+  }
+
+  static std::string show(const json& j) {
+    std::string s = j.dump();
+    return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+  }
+
+  const json& require(const json& obj, const std::string& key, const std::string& path) const {
+    if (!obj.contains(key)) fail(path + key, "missing; expected " + expected_for(key));
+    return obj.at(key);
+  }
+
+  double number(const json& j, const std::string& field, double lo = -HUGE_VAL, double hi = HUGE_VAL) const {
+    if (!j.is_number()) fail(field, show(j) + " is not a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(field, "is not finite");
+    if (v < lo || v > hi) {
+      std::ostringstream range;
+      range << v << " is out of range; expected a number in [" << lo << ", " << hi << "]";
+      fail(field, range.str());
+    }
+    return v;
+  }
+
+  long integer(const json& j, const std::string& field, long lo, long hi) const {
+    if (!j.is_number_integer()) fail(field, show(j) + " is not an integer");
+    const long v = j.get<long>();
+    if (v < lo || v > hi)
+      fail(field, std::to_string(v) + " is out of range; expected " + std::to_string(lo) + ".." + std::to_string(hi));
+    return v;
+  }
+
+  bool boolean(const json& j, const std::string& field) const {
+    if (!j.is_boolean()) fail(field, show(j) + " is not true or false");
+    return j.get<bool>();
+  }
+
+  std::string string(const json& j, const std::string& field) const {
+    if (!j.is_string() || j.get<std::string>().empty()) fail(field, show(j) + " is not a non-empty string");
+    return j.get<std::string>();
+  }
+
+  void vector(const json& j, const std::string& field, size_t n) const {
+    if (!j.is_array() || j.size() != n) fail(field, show(j) + " is not a list of " + std::to_string(n) + " numbers");
+    for (size_t i = 0; i < n; ++i) number(j[i], field + "[" + std::to_string(i) + "]");
+  }
+
+  void triangle(const json& j, const std::string& field) const {
+    if (!j.is_array() || j.size() != 3) fail(field, show(j) + " is not 3 vertices [[x, y, z], [x, y, z], [x, y, z]]");
+    for (size_t i = 0; i < 3; ++i) vector(j[i], field + "[" + std::to_string(i) + "]", 3);
+  }
+
+  void only_keys(const json& obj, const std::string& path, const std::set<std::string>& allowed) const {
+    for (auto it = obj.begin(); it != obj.end(); ++it)
+      if (!allowed.count(it.key())) {
+        std::string list;
+        for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
+        fail(path + it.key(), "unknown field; expected one of " + list);
+      }
+  }
+
+  void no_expectations(const json& j, const std::string& path) const {
+    if (j.is_object())
+      for (auto it = j.begin(); it != j.end(); ++it) {
+        std::string key = it.key();
+        std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (key.rfind("expect", 0) == 0)
+          fail(path + it.key(), "an input never holds expected outputs: the reference driver computes them");
+        no_expectations(it.value(), path + it.key() + ".");
+      }
+    else if (j.is_array())
+      for (size_t i = 0; i < j.size(); ++i) no_expectations(j[i], path + std::to_string(i) + ".");
+  }
+
+  static std::string expected_for(const std::string& key) {
+    static const std::map<std::string, std::string> what{
+        {"id", "a unique id of lower-case letters, digits, '-', '_' and '.'"},
+        {"name", "the name shown to students, starting with a task id"},
+        {"tasks", "the list of task ids the test exercises, e.g. [\"A2T2\"]"},
+        {"points", "a number >= 0"},
+        {"input", "an object with a \"kind\""},
+        {"metric", "an object with a \"kind\""},
+        {"kind", "the kind"},
+        {"function", "a task function's name"},
+        {"width", "an integer"},
+        {"height", "an integer"},
+        {"triangles", "a list of {\"v\": [[x, y, z], [x, y, z], [x, y, z]], \"color\": [r, g, b]}"},
+        {"v", "3 vertices [[x, y, z], [x, y, z], [x, y, z]]"},
+        {"color", "[r, g, b] in 0..255"},
+        {"positions", "a list of [x, y, z]"},
+        {"indices", "a list of [i, j, k]"},
+        {"eye", "[x, y, z]"},
+        {"angle", "the model's rotation in degrees"},
+        {"fov", "the vertical field of view in degrees"},
+        {"aspect", "the aspect ratio"},
+        {"near", "zNear > 0"},
+        {"far", "zFar > zNear"},
+        {"primitive", "\"line\" or \"triangle\""},
+    };
+    auto it = what.find(key);
+    return it == what.end() ? "a value" : it->second;
+  }
+
+ private:
+  std::filesystem::path file_;
+};
+
+void check_args(const checker& c, const function_info& f, const json& args, const std::string& field) {
+  if (!args.is_array() || args.size() != f.args.size())
+    c.fail(field, checker::show(args) + " is not a list of the " + std::to_string(f.args.size()) + " arguments of " +
+                      f.signature);
+  for (size_t i = 0; i < f.args.size(); ++i) {
+    const std::string at = field + "[" + std::to_string(i) + "]";
+    const json& a = args[i];
+    switch (f.args[i]) {
+      case arg_kind::number:
+        c.number(a, at);
+        break;
+      case arg_kind::integer:
+        c.integer(a, at, -(1L << 30), 1L << 30);
+        break;
+      case arg_kind::vec2:
+        c.vector(a, at, 2);
+        break;
+      case arg_kind::vec3:
+        c.vector(a, at, 3);
+        break;
+      case arg_kind::triangle:
+        c.triangle(a, at);
+        break;
+      case arg_kind::triangles:
+        if (!a.is_array() || a.empty()) c.fail(at, "expected " + to_string(f.args[i]));
+        for (size_t k = 0; k < a.size(); ++k) c.triangle(a[k], at + "[" + std::to_string(k) + "]");
+        break;
+      case arg_kind::numbers:
+        if (!a.is_array()) c.fail(at, "expected " + to_string(f.args[i]));
+        for (size_t k = 0; k < a.size(); ++k) c.number(a[k], at + "[" + std::to_string(k) + "]");
+        break;
+      case arg_kind::points3:
+        if (!a.is_array() || a.empty()) c.fail(at, "expected " + to_string(f.args[i]));
+        for (size_t k = 0; k < a.size(); ++k) c.vector(a[k], at + "[" + std::to_string(k) + "]", 3);
+        break;
+    }
+  }
+}
+
+bool has_task(const test_spec& t, const std::string& task) {
+  return std::find(t.tasks.begin(), t.tasks.end(), task) != t.tasks.end();
+}
+
+void check_samples_tasks(const checker& c, const test_spec& t, int samples) {
+  auto f = filling().find(t.assignment);
+  if (f == filling().end())
+    c.fail("input.kind", "filled triangles need an assignment with a rasterization task; " + t.assignment +
+                             " has none (use \"primitive\": \"line\" in a scene)");
+  const std::string& task = samples > 1 ? f->second.multi : f->second.single;
+  if (!has_task(t, task))
+    c.fail("tasks",
+           "a " + std::to_string(samples) + "-sample rasterization runs " + task + ", which is not in \"tasks\"");
+}
+
+void check_input(const checker& c, test_spec& t) {
+  const json& in = t.input;
+  if (!in.is_object()) c.fail("input", "expected an object with a \"kind\"");
+  c.no_expectations(in, "input.");
+  const std::string kind = c.string(c.require(in, "kind", "input."), "input.kind");
+  if (kind == "build") {
+    c.only_keys(in, "input.", {"kind"});
+  } else if (kind == "call") {
+    c.only_keys(in, "input.", {"kind", "function", "args", "calls"});
+    const std::string name = c.string(c.require(in, "function", "input."), "input.function");
+    const function_info* f = find_function(t.assignment, name);
+    if (!f) {
+      std::string list;
+      for (const function_info& g : all_functions())
+        if (g.assignment == t.assignment) list += (list.empty() ? "" : ", ") + g.name;
+      c.fail("input.function", "\"" + name + "\" is not a function of " + t.assignment + "; expected one of " + list);
+    }
+    if (!has_task(t, f->task)) c.fail("tasks", name + " is task " + f->task + ", which is not in \"tasks\"");
+    if (in.contains("args") == in.contains("calls"))
+      c.fail("input.args",
+             "give either \"args\" (one call) or \"calls\" (a list of argument lists), not both or neither");
+    if (in.contains("args")) {
+      check_args(c, *f, in["args"], "input.args");
+    } else {
+      if (!in["calls"].is_array() || in["calls"].empty())
+        c.fail("input.calls", "expected a non-empty list of argument lists");
+      for (size_t i = 0; i < in["calls"].size(); ++i)
+        check_args(c, *f, in["calls"][i], "input.calls[" + std::to_string(i) + "]");
+    }
+  } else if (kind == "screen_triangles") {
+    c.only_keys(in, "input.", {"kind", "width", "height", "samples", "triangles"});
+    c.integer(c.require(in, "width", "input."), "input.width", 1, 4096);
+    c.integer(c.require(in, "height", "input."), "input.height", 1, 4096);
+    const long samples = in.contains("samples") ? c.integer(in["samples"], "input.samples", 1, 4) : 1;
+    if (samples != 1 && samples != 4) c.fail("input.samples", "expected 1 or 4 (the 2 x 2 grid)");
+    check_samples_tasks(c, t, int(samples));
+    const json& tris = c.require(in, "triangles", "input.");
+    if (!tris.is_array() || tris.empty()) c.fail("input.triangles", "expected " + checker::expected_for("triangles"));
+    for (size_t i = 0; i < tris.size(); ++i) {
+      const std::string at = "input.triangles[" + std::to_string(i) + "]";
+      if (!tris[i].is_object()) c.fail(at, "expected {\"v\": ..., \"color\": ...}");
+      c.only_keys(tris[i], at + ".", {"v", "color"});
+      c.triangle(c.require(tris[i], "v", at + "."), at + ".v");
+      c.vector(c.require(tris[i], "color", at + "."), at + ".color", 3);
+      for (int k = 0; k < 3; ++k) c.number(tris[i]["color"][k], at + ".color[" + std::to_string(k) + "]", 0, 255);
+    }
+  } else if (kind == "scene") {
+    c.only_keys(in, "input.",
+                {"kind", "width", "height", "samples", "primitive", "positions", "indices", "colors", "eye", "angle",
+                 "rotation_axis", "fov", "aspect", "near", "far", "transform_screen"});
+    c.integer(c.require(in, "width", "input."), "input.width", 1, 4096);
+    c.integer(c.require(in, "height", "input."), "input.height", 1, 4096);
+    const long samples = in.contains("samples") ? c.integer(in["samples"], "input.samples", 1, 4) : 1;
+    if (samples != 1 && samples != 4) c.fail("input.samples", "expected 1 or 4 (the 2 x 2 grid)");
+    const std::string primitive = c.string(c.require(in, "primitive", "input."), "input.primitive");
+    if (primitive != "line" && primitive != "triangle") c.fail("input.primitive", "expected \"line\" or \"triangle\"");
+    if (primitive == "triangle") check_samples_tasks(c, t, int(samples));
+    if (primitive == "line" && samples != 1) c.fail("input.samples", "a wireframe has one sample per pixel");
+    const json& pos = c.require(in, "positions", "input.");
+    if (!pos.is_array() || pos.empty()) c.fail("input.positions", "expected a non-empty list of [x, y, z]");
+    for (size_t i = 0; i < pos.size(); ++i) c.vector(pos[i], "input.positions[" + std::to_string(i) + "]", 3);
+    const json& ind = c.require(in, "indices", "input.");
+    if (!ind.is_array() || ind.empty()) c.fail("input.indices", "expected a non-empty list of [i, j, k]");
+    for (size_t i = 0; i < ind.size(); ++i) {
+      const std::string at = "input.indices[" + std::to_string(i) + "]";
+      if (!ind[i].is_array() || ind[i].size() != 3) c.fail(at, "expected [i, j, k]");
+      for (int k = 0; k < 3; ++k) c.integer(ind[i][k], at + "[" + std::to_string(k) + "]", 0, long(pos.size()) - 1);
+    }
+    if (in.contains("colors")) {
+      if (!in["colors"].is_array() || in["colors"].size() != pos.size())
+        c.fail("input.colors", "expected one [r, g, b] per position (" + std::to_string(pos.size()) + ")");
+      for (size_t i = 0; i < pos.size(); ++i)
+        for (int k = 0; k < 3; ++k) {
+          c.vector(in["colors"][i], "input.colors[" + std::to_string(i) + "]", 3);
+          c.number(in["colors"][i][k], "input.colors[" + std::to_string(i) + "]", 0, 255);
+        }
+    } else if (primitive == "triangle") {
+      c.fail("input.colors", "missing; filled triangles need one [r, g, b] per position");
+    }
+    c.vector(c.require(in, "eye", "input."), "input.eye", 3);
+    c.number(c.require(in, "angle", "input."), "input.angle");
+    // With a rotation_axis the driver calls get_rotation (A1T3) instead of get_model_matrix (A1T1).
+    if (in.contains("rotation_axis")) c.vector(in["rotation_axis"], "input.rotation_axis", 3);
+    c.number(c.require(in, "fov", "input."), "input.fov");
+    c.number(c.require(in, "aspect", "input."), "input.aspect");
+    c.number(c.require(in, "near", "input."), "input.near");
+    c.number(c.require(in, "far", "input."), "input.far");
+    if (in.contains("transform_screen")) {
+      const json& ts = in["transform_screen"];
+      if (!ts.is_object()) c.fail("input.transform_screen", "expected an object");
+      c.only_keys(ts, "input.transform_screen.", {"depth_reversed", "offset", "drop_clockwise"});
+      if (ts.contains("depth_reversed")) c.boolean(ts["depth_reversed"], "input.transform_screen.depth_reversed");
+      if (ts.contains("drop_clockwise")) c.boolean(ts["drop_clockwise"], "input.transform_screen.drop_clockwise");
+      if (ts.contains("offset")) c.vector(ts["offset"], "input.transform_screen.offset", 2);
+    }
+  } else {
+    c.fail("input.kind", "\"" + kind + "\" is unknown; expected call, screen_triangles, scene or build");
+  }
+}
+
+void check_metric(const checker& c, test_spec& t, const json& m) {
+  if (!m.is_object()) c.fail("metric", "expected an object with a \"kind\"");
+  metric_spec& spec = t.metric;
+  spec.kind = c.string(c.require(m, "kind", "metric."), "metric.kind");
+  static const std::map<std::string, std::set<std::string>> params{
+      {"matrix", {"abs_tolerance", "rel_tolerance", "homogeneous_scale"}},
+      {"values", {"abs_tolerance", "rel_tolerance"}},
+      {"boolean", {"ambiguous_distance"}},
+      {"throws", {}},
+      {"coverage", {"ambiguous_distance", "depth_tie", "colour_threshold", "depth_tolerance"}},
+      {"image", {"colour_threshold", "position_allowance"}},
+      {"build", {}},
+  };
+  auto p = params.find(spec.kind);
+  if (p == params.end())
+    c.fail("metric.kind", "\"" + spec.kind +
+                              "\" is unknown; expected matrix, values, boolean, throws, coverage, image "
+                              "or build");
+  std::set<std::string> allowed = p->second;
+  allowed.insert({"kind", "full_credit_at", "zero_credit_at"});
+  c.only_keys(m, "metric.", allowed);
+  spec.full_credit_at = m.contains("full_credit_at") ? c.number(m["full_credit_at"], "metric.full_credit_at", 0) : 0;
+  spec.zero_credit_at = m.contains("zero_credit_at") ? c.number(m["zero_credit_at"], "metric.zero_credit_at", 0) : 1;
+  if (!(spec.zero_credit_at > spec.full_credit_at))
+    c.fail("metric.zero_credit_at", "must be larger than full_credit_at (" + std::to_string(spec.full_credit_at) + ")");
+  spec.params = json::object();
+  for (auto it = m.begin(); it != m.end(); ++it) {
+    const std::string& k = it.key();
+    if (k == "kind" || k == "full_credit_at" || k == "zero_credit_at") continue;
+    if (k == "homogeneous_scale")
+      c.boolean(it.value(), "metric." + k);
+    else if (k == "position_allowance")
+      c.integer(it.value(), "metric." + k, 0, 3);
+    else
+      c.number(it.value(), "metric." + k, 0);
+    spec.params[k] = it.value();
+  }
+
+  // The metric must fit the input.
+  const std::string kind = t.input["kind"];
+  if ((spec.kind == "build") != (kind == "build"))
+    c.fail("metric.kind", "a build test has input kind \"build\" and metric kind \"build\", both or neither");
+  if (kind == "call") {
+    const function_info* f = find_function(t.assignment, t.input["function"]);
+    const bool matrix = f->result == result_kind::matrix3 || f->result == result_kind::matrix4;
+    if (spec.kind == "matrix" && !matrix) c.fail("metric.kind", f->name + " does not return a matrix");
+    if (spec.kind == "boolean" && f->result != result_kind::boolean)
+      c.fail("metric.kind", f->name + " does not return true or false");
+    if (spec.kind == "values" && (matrix || f->result == result_kind::boolean))
+      c.fail("metric.kind", std::string("use \"") + (matrix ? "matrix" : "boolean") + "\" for " + f->name);
+    if (spec.kind == "coverage" || spec.kind == "image")
+      c.fail("metric.kind", "\"" + spec.kind + "\" compares images; a call returns values");
+    if (spec.kind == "boolean" && m.contains("ambiguous_distance") && f->name != "insideTriangle" &&
+        f->name != "point_in_triangle")
+      c.fail("metric.ambiguous_distance", "only for a point-in-triangle function");
+  } else if (kind == "screen_triangles" || kind == "scene") {
+    if (spec.kind != "coverage" && spec.kind != "image")
+      c.fail("metric.kind", "an image is compared with \"coverage\" or \"image\"");
+    if (spec.kind == "coverage" && kind == "scene" && t.input["primitive"] != "triangle")
+      c.fail("metric.kind", "\"coverage\" needs filled triangles; compare a wireframe with \"image\"");
+  }
+}
+
+}  // namespace
+
+test_spec load_test(const std::filesystem::path& file, const std::string& assignment) {
+  const checker c(file);
+  std::ifstream in(file);
+  if (!in) c.fail("", "cannot be read");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    c.fail("", std::string("is not valid JSON: ") + e.what());
+  }
+  if (!j.is_object()) c.fail("", "expected a JSON object with id, name, tasks, points, visibility, input and metric");
+  c.only_keys(
+      j, "",
+      {"id", "name", "tasks", "points", "visibility", "time_limit_s", "input", "metric", "rubric", "bonus", "comment"});
+
+  test_spec t;
+  t.file = file;
+  t.assignment = assignment;
+  t.id = c.string(c.require(j, "id", ""), "id");
+  for (char ch : t.id)
+    if (!(std::islower(static_cast<unsigned char>(ch)) || std::isdigit(static_cast<unsigned char>(ch)) || ch == '-' ||
+          ch == '_' || ch == '.'))
+      c.fail("id", "\"" + t.id + "\" has the character '" + std::string(1, ch) + "'; expected " +
+                       checker::expected_for("id"));
+  t.name = c.string(c.require(j, "name", ""), "name");
+
+  const json& tasks = c.require(j, "tasks", "");
+  if (!tasks.is_array()) c.fail("tasks", "expected " + checker::expected_for("tasks"));
+  std::string prefix = assignment;
+  std::transform(prefix.begin(), prefix.end(), prefix.begin(), [](unsigned char ch) { return std::toupper(ch); });
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    const std::string task = c.string(tasks[i], "tasks[" + std::to_string(i) + "]");
+    auto known = known_tasks().find(assignment);
+    bool ok;
+    if (known != known_tasks().end()) {
+      ok = std::find(known->second.begin(), known->second.end(), task) != known->second.end();
+    } else {
+      ok = task.size() > prefix.size() + 1 && task.rfind(prefix + "T", 0) == 0 &&
+           std::all_of(task.begin() + prefix.size() + 1, task.end(), [](unsigned char ch) { return std::isdigit(ch); });
+    }
+    if (!ok) {
+      std::string list;
+      if (known != known_tasks().end())
+        for (const std::string& k : known->second) list += (list.empty() ? "" : ", ") + k;
+      else
+        list = prefix + "T1, " + prefix + "T2, ...";
+      c.fail("tasks[" + std::to_string(i) + "]",
+             "\"" + task + "\" is not a task of " + assignment + "; expected " + list);
+    }
+    if (has_task(t, task)) c.fail("tasks[" + std::to_string(i) + "]", "\"" + task + "\" is listed twice");
+    t.tasks.push_back(task);
+  }
+
+  t.points = c.number(c.require(j, "points", ""), "points", 0, 1000);
+  if (j.contains("visibility")) {
+    const std::string v = c.string(j["visibility"], "visibility");
+    if (v == "visible")
+      t.visibility = visibility::visible;
+    else if (v == "hidden")
+      t.visibility = visibility::hidden;
+    else if (v == "after_due_date")
+      t.visibility = visibility::after_due_date;
+    else if (v == "after_published")
+      t.visibility = visibility::after_published;
+    else
+      c.fail("visibility", "\"" + v +
+                               "\" is not a Gradescope visibility; expected visible, hidden, after_due_date or "
+                               "after_published");
+  }
+  if (j.contains("time_limit_s")) t.time_limit_s = c.number(j["time_limit_s"], "time_limit_s", 0.1, 600);
+  if (j.contains("bonus")) t.bonus = c.boolean(j["bonus"], "bonus");
+  if (j.contains("comment") && !j["comment"].is_string()) c.fail("comment", "expected a string");
+
+  t.input = c.require(j, "input", "");
+  check_input(c, t);
+  const bool build = t.input["kind"] == "build";
+  if (t.tasks.empty() && !build)
+    c.fail("tasks", "is empty; expected the task ids the test exercises, e.g. [\"" + prefix + "T1\"]");
+  if (!build) {
+    bool named = false;
+    for (const std::string& task : t.tasks) named = named || t.name.rfind(task, 0) == 0;
+    if (!named) c.fail("name", "\"" + t.name + "\" does not start with one of its tasks (" + t.tasks[0] + ", ...)");
+  }
+  check_metric(c, t, c.require(j, "metric", ""));
+  t.rubric = j.contains("rubric") ? c.string(j["rubric"], "rubric") : build ? "format" : t.tasks[0];
+  return t;
+}
+
+std::vector<test_spec> load_tests(const std::vector<std::filesystem::path>& folders, const std::string& assignment) {
+  std::vector<std::filesystem::path> files;
+  for (const std::filesystem::path& folder : folders) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec))
+      throw spec_error(folder.string() + ": is not a folder of test files");
+    std::vector<std::filesystem::path> here;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(folder, ec))
+      if (entry.is_regular_file() && entry.path().extension() == ".json") here.push_back(entry.path());
+    if (ec) throw spec_error(folder.string() + ": cannot be listed: " + ec.message());
+    std::sort(here.begin(), here.end(), [](const auto& a, const auto& b) {
+      return a.filename() != b.filename() ? a.filename() < b.filename() : a < b;
+    });
+    files.insert(files.end(), here.begin(), here.end());
+  }
+  std::vector<test_spec> tests;
+  std::map<std::string, std::filesystem::path> seen;
+  for (const std::filesystem::path& f : files) {
+    test_spec t = load_test(f, assignment);
+    auto [it, fresh] = seen.emplace(t.id, f);
+    if (!fresh) throw spec_error(f.string() + ": \"id\": \"" + t.id + "\" is also the id of " + it->second.string());
+    tests.push_back(std::move(t));
+  }
+  return tests;
+}
+
+}  // namespace grader

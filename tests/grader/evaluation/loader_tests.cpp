@@ -1,0 +1,250 @@
+// The test-file loader (grader/test_spec.cpp): errors that name the file, the field and what was
+// expected; and the shipped test files: they load, and their points follow the handouts' rubrics.
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "support/run_driver.h"
+#include "test_spec.h"
+
+using Catch::Matchers::Contains;
+using grader::load_test;
+using grader::load_tests;
+using grader::spec_error;
+using nlohmann::json;
+
+namespace {
+
+json valid_call() {
+  return json::parse(R"({
+    "id": "a1t1-x", "name": "A1T1 the model matrix", "tasks": ["A1T1"], "points": 1, "visibility": "hidden",
+    "input": {"kind": "call", "function": "get_model_matrix", "args": [20]},
+    "metric": {"kind": "matrix", "abs_tolerance": 1e-5, "full_credit_at": 0, "zero_credit_at": 1}})");
+}
+
+json valid_screen() {
+  return json::parse(R"({
+    "id": "a2t2-x", "name": "A2T2 one triangle", "tasks": ["A2T2"], "points": 2, "visibility": "visible",
+    "input": {"kind": "screen_triangles", "width": 8, "height": 8, "samples": 1,
+              "triangles": [{"v": [[1, 1, 0.5], [7, 2, 0.5], [3, 7, 0.5]], "color": [255, 0, 0]}]},
+    "metric": {"kind": "coverage", "ambiguous_distance": 1e-3, "zero_credit_at": 10}})");
+}
+
+// Writes j into a file of the temporary folder and loads it for `assignment`; returns the error.
+std::string error_of(const json& j, const std::string& assignment, const std::string& text = "") {
+  grader_test::temp_dir dir("loader");
+  const auto file = dir.path / "broken.json";
+  std::ofstream(file) << (text.empty() ? j.dump(2) : text);
+  try {
+    load_test(file, assignment);
+  } catch (const spec_error& e) {
+    const std::string what = e.what();
+    CHECK_THAT(what, Contains(file.string()));
+    return what;
+  }
+  FAIL("the test file was accepted:\n" << (text.empty() ? j.dump(2) : text));
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("loader: a valid test file loads with its fields and the defaults", "[grader][loader]") {
+  grader_test::temp_dir dir("loader_ok");
+  std::ofstream(dir.path / "t.json") << valid_call().dump();
+  const grader::test_spec t = load_test(dir.path / "t.json", "a1");
+  CHECK(t.id == "a1t1-x");
+  CHECK(t.assignment == "a1");
+  CHECK(t.tasks == std::vector<std::string>{"A1T1"});
+  CHECK(t.points == 1);
+  CHECK(t.visibility == grader::visibility::hidden);
+  CHECK(t.time_limit_s == 10);
+  CHECK(t.metric.kind == "matrix");
+  CHECK(t.metric.params["abs_tolerance"] == 1e-5);
+  CHECK_FALSE(t.metric.params.contains("kind"));
+  CHECK(t.rubric == "A1T1");
+  CHECK_FALSE(t.bonus);
+  CHECK(grader::to_string(grader::visibility::after_due_date) == "after_due_date");
+}
+
+TEST_CASE("loader: each broken field is named, with what was expected", "[grader][loader]") {
+  json j = valid_call();
+  j.erase("id");
+  CHECK_THAT(error_of(j, "a1"), Contains("\"id\": missing") && Contains("unique id"));
+
+  j = valid_call();
+  j["visibility"] = "public";
+  CHECK_THAT(error_of(j, "a1"),
+             Contains("\"visibility\"") && Contains("visible, hidden, after_due_date or after_published"));
+
+  j = valid_call();
+  j["tasks"] = {"A2T1"};
+  CHECK_THAT(error_of(j, "a1"), Contains("\"tasks[0]\"") && Contains("not a task of a1") && Contains("A1T1, A1T2"));
+
+  j = valid_call();
+  j["points"] = -1;
+  CHECK_THAT(error_of(j, "a1"), Contains("\"points\"") && Contains("out of range"));
+
+  j = valid_call();
+  j["metric"]["kind"] = "psnr";
+  CHECK_THAT(error_of(j, "a1"), Contains("\"metric.kind\"") && Contains("\"psnr\" is unknown") && Contains("coverage"));
+
+  j = valid_call();
+  j["metric"]["tolerance"] = 1;
+  CHECK_THAT(error_of(j, "a1"),
+             Contains("\"metric.tolerance\"") && Contains("unknown field") && Contains("abs_tolerance"));
+
+  j = valid_call();
+  j["metric"]["zero_credit_at"] = 0;
+  CHECK_THAT(error_of(j, "a1"), Contains("\"metric.zero_credit_at\"") && Contains("larger than full_credit_at"));
+
+  j = valid_call();
+  j["visiblity"] = "hidden";
+  CHECK_THAT(error_of(j, "a1"), Contains("\"visiblity\"") && Contains("unknown field"));
+
+  j = valid_call();
+  j["id"] = "A1 T1";
+  CHECK_THAT(error_of(j, "a1"), Contains("\"id\"") && Contains("lower-case"));
+
+  j = valid_call();
+  j["name"] = "the model matrix";
+  CHECK_THAT(error_of(j, "a1"), Contains("\"name\"") && Contains("does not start with one of its tasks"));
+
+  j = valid_call();
+  j["time_limit_s"] = 0;
+  CHECK_THAT(error_of(j, "a1"), Contains("\"time_limit_s\""));
+
+  CHECK_THAT(error_of(json(), "a1", "{\"id\": \"x\", "), Contains("is not valid JSON"));
+  CHECK_THAT(error_of(json(), "a1", "[1, 2]"), Contains("expected a JSON object"));
+}
+
+TEST_CASE("loader: inputs are checked against the assignment's functions and kinds", "[grader][loader]") {
+  json j = valid_call();
+  j["input"]["kind"] = "render";
+  CHECK_THAT(error_of(j, "a1"), Contains("\"input.kind\"") && Contains("call, screen_triangles, scene or build"));
+
+  j = valid_call();
+  j["input"]["function"] = "insideTriangle";
+  CHECK_THAT(error_of(j, "a1"),
+             Contains("\"input.function\"") && Contains("not a function of a1") && Contains("get_model_matrix"));
+
+  j = valid_call();
+  j["input"]["function"] = "get_projection_matrix";
+  CHECK_THAT(error_of(j, "a1"), Contains("\"tasks\"") && Contains("A1T2, which is not in \"tasks\""));
+
+  j = valid_call();
+  j["input"]["args"] = {20, 30};
+  CHECK_THAT(error_of(j, "a1"), Contains("\"input.args\"") && Contains("get_model_matrix(rotation_angle)"));
+
+  j = valid_call();
+  j["input"]["args"] = {"twenty"};
+  CHECK_THAT(error_of(j, "a1"), Contains("\"input.args[0]\"") && Contains("not a number"));
+
+  j = valid_call();
+  j["input"]["calls"] = {{20}};
+  CHECK_THAT(error_of(j, "a1"), Contains("either \"args\""));
+
+  j = valid_call();
+  j["input"]["expected"] = json::array();
+  CHECK_THAT(error_of(j, "a1"), Contains("\"input.expected\"") && Contains("never holds expected outputs"));
+
+  j = valid_call();
+  j["metric"] = {{"kind", "boolean"}};
+  CHECK_THAT(error_of(j, "a1"), Contains("\"metric.kind\"") && Contains("does not return true or false"));
+
+  j = valid_call();
+  j["metric"] = {{"kind", "coverage"}};
+  CHECK_THAT(error_of(j, "a1"), Contains("compares images"));
+
+  j = valid_screen();
+  j["input"]["triangles"][0]["v"] = {{1, 1, 0.5}, {7, 2, 0.5}};
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.triangles[0].v\"") && Contains("3 vertices"));
+
+  j = valid_screen();
+  j["input"]["triangles"][0]["color"] = {300, 0, 0};
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.triangles[0].color[0]\"") && Contains("[0, 255]"));
+
+  j = valid_screen();
+  j["input"]["samples"] = 2;
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.samples\"") && Contains("1 or 4"));
+
+  j = valid_screen();
+  j["input"]["samples"] = 4;
+  CHECK_THAT(error_of(j, "a2"), Contains("\"tasks\"") && Contains("A2T3"));
+
+  j = valid_screen();
+  j["input"]["width"] = 0;
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.width\""));
+
+  j = valid_screen();
+  j["tasks"] = {"A1T1"};
+  CHECK_THAT(error_of(j, "a2"), Contains("\"tasks[0]\"") && Contains("not a task of a2"));
+
+  j = valid_screen();
+  j["metric"] = {{"kind", "build"}};
+  CHECK_THAT(error_of(j, "a2"), Contains("\"metric.kind\"") && Contains("build"));
+
+  j = valid_screen();
+  j.erase("metric");
+  CHECK_THAT(error_of(j, "a2"), Contains("\"metric\": missing"));
+
+  j = valid_screen();
+  j["tasks"] = {"A1T1"};
+  j["name"] = "A1T1 filled";
+  CHECK_THAT(error_of(j, "a1"), Contains("rasterization task"));
+}
+
+TEST_CASE("loader: a folder of tests, sorted, with unique ids", "[grader][loader]") {
+  grader_test::temp_dir dir("loader_dir");
+  std::filesystem::create_directories(dir.path / "one");
+  std::filesystem::create_directories(dir.path / "two");
+  json a = valid_call(), b = valid_call();
+  b["id"] = "a1t1-y";
+  std::ofstream(dir.path / "one" / "b.json") << a.dump();
+  std::ofstream(dir.path / "one" / "a.json") << b.dump();
+  std::ofstream(dir.path / "one" / "notes.txt") << "not a test";
+  const auto tests = load_tests({dir.path / "one"}, "a1");
+  REQUIRE(tests.size() == 2);
+  CHECK(tests[0].id == "a1t1-y");
+
+  std::ofstream(dir.path / "two" / "c.json") << a.dump();
+  try {
+    load_tests({dir.path / "one", dir.path / "two"}, "a1");
+    FAIL("a duplicate id was accepted");
+  } catch (const spec_error& e) {
+    CHECK_THAT(std::string(e.what()), Contains("c.json") && Contains("b.json") && Contains("\"a1t1-x\""));
+  }
+  CHECK_THROWS_WITH(load_tests({dir.path / "three"}, "a1"), Contains("three") && Contains("not a folder"));
+}
+
+TEST_CASE("the shipped tests load, and their points follow the handouts' rubrics", "[grader][loader]") {
+  // Points per rubric row: assignments/<a>/README.md.
+  const std::map<std::string, std::map<std::string, double>> rubric{
+      {"a0", {{"A0T1", 2}, {"A0T2", 2}, {"A0T3", 1}, {"A0T4", 2}, {"A0T5", 1}, {"A0T6", 1}, {"A0T7", 1}}},
+      {"a1", {{"format", 5}, {"A1T1", 5}, {"A1T2", 10}, {"A1 wireframe", 10}, {"A1T3", 5}, {"A1T4", 0}}},
+      {"a2", {{"format", 5}, {"A2T2 coverage", 20}, {"A2T1", 10}, {"A2T2 z-buffer", 10}, {"A2T3", 5}}},
+  };
+  const std::map<std::string, std::set<std::string>> bonus{{"a0", {}}, {"a1", {"A1T3"}}, {"a2", {"A2T3"}}};
+  for (const auto& [assignment, rows] : rubric) {
+    INFO("grader/tests/" << assignment);
+    const auto tests = load_tests({std::filesystem::path(GRADER_TESTS_DIR) / assignment}, assignment);
+    std::map<std::string, double> points;
+    std::map<std::string, int> count;
+    int visible = 0, hidden = 0;
+    for (const auto& t : tests) {
+      INFO(t.file);
+      points[t.rubric] += t.points;
+      ++count[t.rubric];
+      (t.visibility == grader::visibility::visible ? visible : hidden)++;
+      CHECK(t.bonus == (bonus.at(assignment).count(t.rubric) == 1));
+      CHECK(rows.count(t.rubric) == 1);
+    }
+    for (const auto& [row, expected] : rows) {
+      INFO("rubric row " << row);
+      CHECK(points[row] == Approx(expected));
+      if (row != "format") CHECK(count[row] >= 2);  // several tests per row
+    }
+    CHECK(visible >= 1);
+    CHECK(hidden >= (assignment == "a0" ? 0 : 5));
+  }
+}

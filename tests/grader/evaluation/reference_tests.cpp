@@ -1,0 +1,46 @@
+// Every shipped test file, run through the reference driver: the reference scores full marks
+// against itself (and agrees with the geometry wherever a pixel is classified), every mistake
+// model's input runs, and the untouched stubs score nothing on any test (so every test can fail).
+#include <catch2/catch.hpp>
+
+#include "support/assignments.h"
+
+using namespace grader_test;
+using Catch::Matchers::Contains;
+
+TEST_CASE("the reference scores full marks on every test, and its mistake models run", "[grader][reference]") {
+  for (const std::string& a : assignments()) {
+    temp_dir dir("reference_" + a);
+    for (const grader::test_spec& t : tests_of(a)) {
+      if (grader::is_build_test(t)) continue;
+      INFO(t.file.string());
+      const reference_run ref = run_reference(reference_driver(a), t, dir.path);
+      for (size_t i = 0; i < ref.mistakes.size(); ++i)
+        if (!ref.mistake_outs[i].empty()) {
+          INFO("mistake model " << ref.mistakes[i].id);
+          CHECK(fs::exists(ref.mistake_outs[i] / "output.json"));
+        }
+      const grader::evaluation ev =
+          grader::evaluate(t, ref.expected, ref.expected, ref.mistakes, ref.mistake_outs, dir.path / "images");
+      INFO(ev.message);
+      CHECK(ev.fraction == 1);
+      CHECK_FALSE(ev.mistake);
+      CHECK_THAT(ev.message, !Contains("note:") && !Contains("fault of the grader"));
+    }
+  }
+}
+
+TEST_CASE("the untouched stubs score nothing on any test: every test can fail", "[grader][reference]") {
+  for (const std::string& a : assignments()) {
+    temp_dir dir("stubs_" + a);
+    for (const grader::test_spec& t : tests_of(a)) {
+      if (grader::is_build_test(t)) continue;
+      INFO(t.file.string());
+      const reference_run ref = run_reference(reference_driver(a), t, dir.path);
+      const grader::evaluation ev = grade(variant(a, "stubs", t), t, ref, dir.path, "stubs");
+      INFO(ev.message);
+      CHECK(ev.fraction == 0);
+      CHECK_FALSE(ev.mistake);
+    }
+  }
+}
