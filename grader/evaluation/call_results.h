@@ -21,7 +21,7 @@ inline std::vector<call_result> call_results(const nlohmann::json& doc) {
     call_result c;
     if (r.contains("threw")) {
       c.threw = true;
-      c.message = r["threw"].get<std::string>();
+      c.message = r["threw"].get<std::string>().substr(0, 500);  // what() of the task code, shortened
     } else {
       c.value = r["value"];
     }
@@ -37,5 +37,11 @@ inline const nlohmann::json& call_args(const nlohmann::json& input, size_t i) {
 
 // "get_model_matrix(20)": the call as a student reads it (long arguments shortened).
 std::string show_call(const nlohmann::json& input, size_t i);
+
+// A value as JSON, at most `limit` characters.
+inline std::string short_dump(const nlohmann::json& j, size_t limit = 80) {
+  std::string s = j.dump();
+  return s.size() > limit ? s.substr(0, limit - 3) + "..." : s;
+}
 
 }  // namespace grader

@@ -32,19 +32,20 @@ std::vector<screen_triangle> geometry_of(const json& input, const driver_output&
   return reference.screen_triangles;
 }
 
+coverage_map classify_for(const test_spec& t, const std::vector<screen_triangle>& geometry, const image_data& img) {
+  return classify(geometry, img.width, img.height, t.input.value("samples", 1), param(t.metric, "ambiguous_distance", 1e-3),
+                  param(t.metric, "depth_tie", 1e-5));
+}
+
+// `map`: the pixel classes of the expected output's geometry (coverage only).
 metric_outcome compare(const test_spec& t, const driver_output& yours, const driver_output& expected,
-                       const std::vector<screen_triangle>& geometry, bool check_geometry, bool check_depth) {
+                       const coverage_map* map, bool check_geometry, bool check_depth) {
   const std::string& kind = t.metric.kind;
   if (kind == "matrix" || kind == "values")
     return compare_numbers(t, call_results(yours.doc), call_results(expected.doc));
   if (kind == "boolean") return compare_booleans(t, call_results(yours.doc), call_results(expected.doc));
   if (kind == "throws") return compare_throws(t, call_results(yours.doc), call_results(expected.doc));
-  if (kind == "coverage") {
-    const coverage_map map =
-        classify(geometry, expected.image->width, expected.image->height, t.input.value("samples", 1),
-                 param(t.metric, "ambiguous_distance", 1e-3), param(t.metric, "depth_tie", 1e-5));
-    return compare_coverage(t, *yours.image, *expected.image, map, check_geometry, check_depth);
-  }
+  if (kind == "coverage") return compare_coverage(t, *yours.image, *expected.image, *map, check_geometry, check_depth);
   if (kind == "image") return compare_image(t, *yours.image, *expected.image);
   metric_outcome out;
   out.errors = 1;
@@ -130,7 +131,17 @@ evaluation evaluate(const test_spec& test, const std::filesystem::path& student_
     const driver_output& e = *expected.output;
     const driver_output& y = *yours.output;
     const std::vector<screen_triangle> geometry = geometry_of(test.input, e);
-    const metric_outcome outcome = compare(test, y, e, geometry, true, true);
+    const bool coverage = test.metric.kind == "coverage";
+    const coverage_map map = coverage ? classify_for(test, geometry, *e.image) : coverage_map{};
+    const metric_outcome outcome = compare(test, y, e, &map, true, true);
+    if (outcome.pixels && outcome.pixels->grader_disagreements > std::max(20, map.width * map.height / 200)) {
+      ev.fraction = 0;
+      ev.message = fmt::format(
+          "The grader could not score this test: at {} pixels the reference's image and the geometry of the test "
+          "disagree. This is a fault of the grader, not of your code; please tell your instructor.",
+          outcome.pixels->grader_disagreements);
+      return ev;
+    }
     ev.fraction = credit(outcome.errors, test.metric);
     std::string message = outcome.summary + ".\n" + credit_line(test, ev.fraction) + "\n";
     if (ev.fraction < 1) {
@@ -154,11 +165,13 @@ evaluation evaluate(const test_spec& test, const std::filesystem::path& student_
           from_reference = true;
         }
         if (!model || empty_output(*model)) continue;
-        const std::vector<screen_triangle> model_geometry =
-            from_reference ? geometry_of(mistakes[i].input, *model) : geometry;
         // A model that the test cannot tell from the right answer names nothing.
-        if (credit(compare(test, *model, e, geometry, false, false).errors, test.metric) >= 1) continue;
-        const double errors = compare(test, y, *model, model_geometry, from_reference, false).errors;
+        if (credit(compare(test, *model, e, &map, false, false).errors, test.metric) >= 1) continue;
+        const coverage_map model_map = coverage && from_reference
+                                           ? classify_for(test, geometry_of(mistakes[i].input, *model), *model->image)
+                                           : coverage_map{};
+        const double errors =
+            compare(test, y, *model, from_reference ? &model_map : &map, from_reference, false).errors;
         if (errors <= test.metric.full_credit_at && (!named || errors < best)) {
           named = &mistakes[i];
           best = errors;

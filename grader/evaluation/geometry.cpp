@@ -106,6 +106,21 @@ coverage_map classify(const std::vector<screen_triangle>& triangles, int width, 
 
   for (size_t ti = 0; ti < triangles.size(); ++ti) {
     const screen_triangle& t = triangles[ti];
+    // Signed distances to the three edge lines, positive inside (for a non-degenerate triangle):
+    // a sample more than the distance outside one line, or inside all three, is far from every
+    // edge, and only the others need the distances to the edge segments.
+    const double area = t.signed_area();
+    double nx[3], ny[3], c0[3];
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& a = t.v[k];
+      const Eigen::Vector3d& b = t.v[(k + 1) % 3];
+      const double len = (b - a).head<2>().norm();
+      const double s = (area > 0 ? 1.0 : -1.0) / (len > 0 ? len : 1.0);
+      nx[k] = -(b.y() - a.y()) * s;
+      ny[k] = (b.x() - a.x()) * s;
+      c0[k] = -(nx[k] * a.x() + ny[k] * a.y());
+    }
+    const bool proper = area != 0 && std::isfinite(area);
     const double pad = ambiguous_distance + 1;
     const double min_x = std::min({t.v[0].x(), t.v[1].x(), t.v[2].x()}) - pad;
     const double max_x = std::max({t.v[0].x(), t.v[1].x(), t.v[2].x()}) + pad;
@@ -120,11 +135,19 @@ coverage_map classify(const std::vector<screen_triangle>& triangles, int width, 
         for (size_t s = 0; s < offsets.size(); ++s) {
           const double sx = x + offsets[s].x(), sy = y + offsets[s].y();
           const size_t i = (size_t(y) * width + x) * offsets.size() + s;
-          if (t.edge_distance(sx, sy) <= ambiguous_distance) {
+          if (!proper) {  // covers nothing; ambiguous near its segments
+            if (t.edge_distance(sx, sy) <= ambiguous_distance) amb[i] = 1;
+            continue;
+          }
+          const double d0 = nx[0] * sx + ny[0] * sy + c0[0], d1 = nx[1] * sx + ny[1] * sy + c0[1],
+                       d2 = nx[2] * sx + ny[2] * sy + c0[2];
+          if (d0 < -ambiguous_distance || d1 < -ambiguous_distance || d2 < -ambiguous_distance) continue;
+          const bool far_inside = d0 > ambiguous_distance && d1 > ambiguous_distance && d2 > ambiguous_distance;
+          if (!far_inside && t.edge_distance(sx, sy) <= ambiguous_distance) {
             amb[i] = 1;
             continue;
           }
-          if (!t.inside(sx, sy)) continue;
+          if (!(d0 > 0 && d1 > 0 && d2 > 0)) continue;
           const double d = t.depth_at(sx, sy);
           if (d < best[i]) {
             second[i] = best[i];

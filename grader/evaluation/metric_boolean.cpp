@@ -47,7 +47,7 @@ metric_outcome compare_booleans(const test_spec& test, const std::vector<call_re
       problem =
           y.threw ? "your code threw: " + y.message : "returned a value; the reference throws (" + e.message + ")";
     } else if (!e.threw && (!y.value.is_boolean() || y.value != e.value)) {
-      problem = fmt::format("yours {}, expected {}", y.value.dump(), e.value.dump());
+      problem = fmt::format("yours {}, expected {}", short_dump(y.value), short_dump(e.value));
     }
     if (problem.empty()) continue;
     ++out.errors;
@@ -68,7 +68,7 @@ metric_outcome compare_throws(const test_spec& test, const std::vector<call_resu
     if (e.threw == y.threw) continue;
     ++out.errors;
     out.details += "  " + show_call(test.input, i) + ": " +
-                   (e.threw ? "returned " + y.value.dump() + "; it must throw (the reference says: " + e.message + ")"
+                   (e.threw ? "returned " + short_dump(y.value) + "; it must throw (the reference says: " + e.message + ")"
                             : "threw \"" + y.message + "\"; it must return a value here") +
                    "\n";
   }

@@ -12,10 +12,10 @@ namespace {
 using nlohmann::json;
 
 // Flattens numbers (null, as NaN is written, becomes NaN); `shape` describes the nesting.
-void flatten(const json& j, std::vector<double>& out, std::string& shape) {
-  if (j.is_array()) {
+void flatten(const json& j, std::vector<double>& out, std::string& shape, int depth = 0) {
+  if (j.is_array() && depth < 4) {  // deeper nesting is no result of a task function
     shape += "[" + std::to_string(j.size());
-    for (const json& x : j) flatten(x, out, shape);
+    for (const json& x : j) flatten(x, out, shape, depth + 1);
     shape += "]";
   } else if (j.is_number()) {
     out.push_back(j.get<double>());

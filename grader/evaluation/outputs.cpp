@@ -97,7 +97,7 @@ read_result read_output(const std::filesystem::path& dir, const test_spec& test)
         r.error = "output.json: \"threw\" is not a message";
         return r;
       }
-      out.threw = out.doc["threw"].get<std::string>();
+      out.threw = out.doc["threw"].get<std::string>().substr(0, 500);
     }
     if (!out.doc.contains("width") || !out.doc.contains("height") || out.doc["width"] != width ||
         out.doc["height"] != height) {

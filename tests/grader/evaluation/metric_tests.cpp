@@ -118,7 +118,7 @@ TEST_CASE("matrix: a homogeneous scale is accepted only when the test says so, a
   CHECK(grade_calls(t, value(rows(skewed)), value(rows(e))).fraction == 0);
 }
 
-TEST_CASE("values: numbers, vectors and lists with a tolerance; a shorter list is wrong", "[grader][metric]") {
+TEST_CASE("values: numbers, vectors and lists with a tolerance, and a shorter list is wrong", "[grader][metric]") {
   const auto t = spec({{"id", "v"},
                        {"name", "A0T6 v"},
                        {"tasks", {"A0T6"}},
@@ -248,7 +248,7 @@ TEST_CASE("coverage: pixels whose centre is within the ambiguous distance of an 
   CHECK_THAT(miss.message, Contains("1 missing") && Contains("not counted"));
 }
 
-TEST_CASE("coverage: depth ties are not counted; with depth_tolerance the depth buffer must match",
+TEST_CASE("coverage: depth ties are not counted, and with depth_tolerance the depth buffer must match",
           "[grader][metric]") {
   const json tris = {{{"v", {{0.2, 0.3, 0.5}, {7.8, 0.1, 0.5}, {4.1, 7.7, 0.5}}}, {"color", {255, 0, 0}}},
                      {{"v", {{0.1, 7.6, 0.5}, {7.7, 7.9, 0.5}, {3.9, 0.2, 0.5}}}, {"color", {0, 0, 255}}}};
