@@ -33,8 +33,8 @@ std::vector<screen_triangle> geometry_of(const json& input, const driver_output&
 }
 
 coverage_map classify_for(const test_spec& t, const std::vector<screen_triangle>& geometry, const image_data& img) {
-  return classify(geometry, img.width, img.height, t.input.value("samples", 1), param(t.metric, "ambiguous_distance", 1e-3),
-                  param(t.metric, "depth_tie", 1e-5));
+  return classify(geometry, img.width, img.height, t.input.value("samples", 1),
+                  param(t.metric, "ambiguous_distance", 1e-3), param(t.metric, "depth_tie", 1e-5));
 }
 
 // `map`: the pixel classes of the expected output's geometry (coverage only).

@@ -67,10 +67,11 @@ metric_outcome compare_throws(const test_spec& test, const std::vector<call_resu
     const call_result& y = yours[i];
     if (e.threw == y.threw) continue;
     ++out.errors;
-    out.details += "  " + show_call(test.input, i) + ": " +
-                   (e.threw ? "returned " + short_dump(y.value) + "; it must throw (the reference says: " + e.message + ")"
-                            : "threw \"" + y.message + "\"; it must return a value here") +
-                   "\n";
+    out.details +=
+        "  " + show_call(test.input, i) + ": " +
+        (e.threw ? "returned " + short_dump(y.value) + "; it must throw (the reference says: " + e.message + ")"
+                 : "threw \"" + y.message + "\"; it must return a value here") +
+        "\n";
   }
   out.summary = fmt::format("{} of {} calls {}", out.errors, expected.size(),
                             out.errors ? "did not throw or return as required" : "behave as required");

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -32,6 +33,8 @@ std::string number(double x) {
   if (std::abs(x) < 5e-7) x = 0;
   return fmt::format("{:.6g}", x);
 }
+
+size_t out_of(const std::vector<bool>& bad) { return size_t(std::count(bad.begin(), bad.end(), true)); }
 
 bool is_matrix(const json& j) { return j.is_array() && !j.empty() && j[0].is_array(); }
 
@@ -134,12 +137,21 @@ metric_outcome compare_numbers(const test_spec& test, const std::vector<call_res
       } else if (ev.size() <= 12) {
         details += "    yours:    " + show_values(yv) + "\n    expected: " + show_values(ev) + "\n";
       } else {
+        // An image (box_filter_3x3(image, width, height)): name the pixel (x = column, y = row).
+        const json& args = call_args(test.input, i);
+        const long width = test.input.value("function", "") == "box_filter_3x3" && args.size() == 3 &&
+                                   args[1].is_number_integer() && args[1].get<long>() > 0
+                               ? args[1].get<long>()
+                               : 0;
         size_t listed = 0;
         for (size_t k = 0; k < ev.size() && listed < 6; ++k)
           if (bad[k]) {
-            details += fmt::format("    value {}: yours {}, expected {}\n", k, number(yv[k]), number(ev[k]));
+            const std::string where =
+                width ? fmt::format("pixel ({}, {})", long(k) % width, long(k) / width) : fmt::format("value {}", k);
+            details += fmt::format("    {}: yours {}, expected {}\n", where, number(yv[k]), number(ev[k]));
             ++listed;
           }
+        if (out_of(bad) > listed) details += fmt::format("    ... {} more\n", out_of(bad) - listed);
       }
     } else if (!e.threw && !ev.empty() && ev.size() <= 16) {
       details += "    expected: " + show_values(ev, 16) + "\n";

@@ -51,3 +51,11 @@ target_compile_definitions(grader_evaluation_tests PRIVATE
   A2_DRIVER="$<TARGET_FILE:a2_driver_reference>")
 add_dependencies(grader_evaluation_tests a0_driver_reference a1_driver_reference a2_driver_reference ${variants})
 catch_discover_tests(grader_evaluation_tests TEST_PREFIX "grader/" PROPERTIES LABELS "grader")
+
+# The drivers' scene code with the reference tasks (a2_tasks_reference includes A1's).
+add_executable(grader_driver_tests driver_tests.cpp)
+target_include_directories(grader_driver_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${KIT_ROOT}/grader/drivers
+                                                       ${KIT_ROOT}/grader)
+target_link_libraries(grader_driver_tests PRIVATE a2_tasks_reference kit_framework nlohmann_json::nlohmann_json
+                                                  kit_catch_main)
+catch_discover_tests(grader_driver_tests TEST_PREFIX "grader/" PROPERTIES LABELS "grader")

@@ -413,6 +413,10 @@ TEST_CASE("output-only mistake models: positive n and f, black edges", "[grader]
   REQUIRE(ev.mistake);
   CHECK(*ev.mistake == "positive_near_far");
   CHECK_THAT(ev.message, Contains("n = -zNear"));
+  const Eigen::Matrix4d fov_radians = grader::lecture_projection(45, 1, -0.1, -50, true);
+  const auto rad = grade_calls(t, value(rows(fov_radians)), value(rows(right)), mistakes);
+  CHECK(rad.mistake.value_or("") == "degrees_as_radians");
+  CHECK_THAT(rad.message, Contains("eye_fov taken as radians"));
   // A wrong matrix that is not the model names nothing.
   Eigen::Matrix4d other = right;
   other(2, 3) = 7;
