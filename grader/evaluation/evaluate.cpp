@@ -144,6 +144,11 @@ evaluation evaluate(const test_spec& test, const std::filesystem::path& student_
     }
     ev.fraction = credit(outcome.errors, test.metric);
     std::string message = outcome.summary + ".\n" + credit_line(test, ev.fraction) + "\n";
+    if (y.image && y.image->non_finite)
+      message += fmt::format(
+          "  {} pixels have a NaN or infinite colour (the first at ({}, {})): they count as wrong; "
+          "look for a division by zero.\n",
+          y.image->non_finite, y.image->first_non_finite_x, y.image->first_non_finite_y);
     if (ev.fraction < 1) {
       message += outcome.details;
       if (y.image && all_black(*y.image) && !all_black(*e.image)) message += nothing_drawn_hint(test) + "\n";

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 namespace grader {
 
@@ -110,23 +109,16 @@ read_result read_output(const std::filesystem::path& dir, const test_spec& test)
     const size_t pixels = size_t(width) * size_t(height);
     if (!read_floats(dir / "color.f32", pixels * 3, img.color, r.error)) return r;
     if (!read_floats(dir / "depth.f32", pixels, img.depth, r.error)) return r;
-    for (size_t i = 0; i < img.color.size(); ++i)
-      if (!std::isfinite(img.color[i])) {
-        const size_t p = i / 3;
-        std::ostringstream msg;
-        msg << "the colour of pixel (" << p % width << ", " << height - 1 - long(p / width) << ") is " << img.color[i]
-            << ": a NaN or infinite colour (a division by zero?)";
-        r.error = msg.str();
-        return r;
+    for (size_t p = 0; p < pixels; ++p) {
+      float* c = &img.color[p * 3];
+      if (std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2])) continue;
+      if (img.non_finite++ == 0) {
+        img.first_non_finite_x = int(p % width);
+        img.first_non_finite_y = int(height - 1 - long(p / width));
       }
-    for (size_t i = 0; i < img.depth.size(); ++i)
-      if (std::isnan(img.depth[i])) {
-        std::ostringstream msg;
-        msg << "the depth buffer holds NaN at pixel (" << i % width << ", " << height - 1 - long(i / width)
-            << "): a depth interpolated with NaN barycentric coordinates (a degenerate triangle?)";
-        r.error = msg.str();
-        return r;
-      }
+      c[0] = c[1] = c[2] = -1000.0f;
+    }
+    // A NaN depth counts as a wrong depth where depths are compared.
     out.image = std::move(img);
     if (out.doc.contains("screen_triangles")) {
       std::string error;

@@ -19,6 +19,10 @@ struct image_data {
   int width = 0, height = 0;
   std::vector<float> color;  // width * height * 3, RGB 0..255, row 0 = top
   std::vector<float> depth;  // width * height (+inf where nothing was drawn)
+  // Pixels whose colour was NaN or infinite: read as -1000 (so that they count as wrong), and the
+  // first of them, for the message.
+  int non_finite = 0;
+  int first_non_finite_x = -1, first_non_finite_y = -1;
 
   // Pixel (x, y) with +y up, as in the kit (row 0 of the data is y = height - 1).
   size_t index(int x, int y) const { return size_t(height - 1 - y) * width + x; }

@@ -266,9 +266,17 @@ TEST_CASE("coverage: depth ties are not counted, and with depth_tolerance the de
   const image e1 = draw(tris_of(one), 8, 8);
   image y1 = e1;
   y1.depth[y1.index(4, 3)] += 1e-3f;
+  y1.depth[y1.index(3, 3)] = NAN;
   const auto ev = grade_images(depth, y1, e1);
-  CHECK(ev.fraction == Approx(0.9));
-  CHECK_THAT(ev.message, Contains("1 wrong depth"));
+  CHECK(ev.fraction == Approx(0.8));
+  CHECK_THAT(ev.message, Contains("2 wrong depth"));
+
+  // A NaN colour in a correct picture costs that pixel only.
+  image nan = e1;
+  nan.color[nan.index(4, 3) * 3 + 1] = NAN;
+  const auto n = grade_images(depth, nan, e1);
+  CHECK(n.fraction == Approx(0.9));
+  CHECK_THAT(n.message, Contains("1 pixels have a NaN or infinite colour (the first at (4, 3))"));
 }
 
 TEST_CASE("image: a one-pixel position deviation is allowed, two are not", "[grader][metric]") {
@@ -349,14 +357,9 @@ TEST_CASE("bad outputs fail the test with a message that says what is wrong, and
     image(8, 8).write(y);
     fs::remove(y / "depth.f32");
   });
-  check("NaN or infinite colour", [](const fs::path& y) {
+  check("1 pixels have a NaN or infinite colour (the first at (1, 7))", [](const fs::path& y) {
     image img(8, 8);
     img.color[5] = NAN;
-    img.write(y);
-  });
-  check("holds NaN", [](const fs::path& y) {
-    image img(8, 8);
-    img.depth[7] = NAN;
     img.write(y);
   });
   check("clamp the bounding box", [](const fs::path& y) {
