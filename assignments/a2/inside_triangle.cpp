@@ -17,7 +17,9 @@
 //   - a zero-area triangle (collinear or repeated vertices) contains no point;
 //   - a point exactly on an edge: inside for a top or left edge, outside for a bottom or right
 //     edge (the top-left rule, docs/conventions.md), so two triangles sharing an edge never both
-//     cover a sample. The grader never takes points for samples within 1e-3 pixel of an edge.
+//     cover a sample. Tests of the rule use points exactly on an edge, with coordinates that are
+//     exact in float (like 2.5), so rounding never decides them; elsewhere the grader never takes
+//     points for samples within 1e-3 pixel of an edge.
 bool insideTriangle(float x, float y, const Eigen::Vector3f* v) {
   // TODO A2T1: the three edge tests.
   return false;
