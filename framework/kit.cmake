@@ -54,6 +54,7 @@ endfunction()
 # (and without an upstream that does) the app links framework/fill_not_linked.cpp instead.
 function(kit_assignment name)
   cmake_parse_arguments(ARG "FILLS_TRIANGLES" "APP" "TASKS;UPSTREAM;TESTS" ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY KIT_ASSIGNMENTS ${name})
   set_property(GLOBAL PROPERTY KIT_${name}_TASKS ${ARG_TASKS})
   set_property(GLOBAL PROPERTY KIT_${name}_UPSTREAM ${ARG_UPSTREAM})
   set(fills ${ARG_FILLS_TRIANGLES})
@@ -102,4 +103,121 @@ function(kit_assignment name)
       endif()
     endif()
   endforeach()
+endfunction()
+
+# kit_grader_manifest(<file>): what the grader (grader/cli/manifest.h) needs to know about the
+# build, written at generate time: every assignment with its task files and their task ids (from
+# the first "// A2T1: ..." line of each stub), its upstream assignments and include folders, and
+# how to compile a student's task file and link a driver like the kit does (compiler, flags, the
+# kit_framework archive and the libraries it needs). Call it after every kit_assignment().
+function(kit_manifest_json_string value out)
+  string(REPLACE "\\" "\\\\" value "${value}")
+  string(REPLACE "\"" "\\\"" value "${value}")
+  set(${out} "\"${value}\"" PARENT_SCOPE)
+endfunction()
+
+function(kit_manifest_json_list out)
+  set(items "")
+  foreach(item IN LISTS ARGN)
+    kit_manifest_json_string("${item}" quoted)
+    list(APPEND items "${quoted}")
+  endforeach()
+  list(JOIN items ", " joined)
+  set(${out} "[${joined}]" PARENT_SCOPE)
+endfunction()
+
+function(kit_grader_manifest file)
+  # Compiler flags as the kit's own targets get them (C++ standard, build type, directory options).
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" config)
+  separate_arguments(flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${config}}")
+  list(PREPEND flags "-std=c++${CMAKE_CXX_STANDARD}")
+  get_directory_property(directory_options DIRECTORY "${KIT_ROOT}" COMPILE_OPTIONS)
+  list(APPEND flags ${directory_options})
+  get_directory_property(link_options DIRECTORY "${KIT_ROOT}" LINK_OPTIONS)
+
+  # What kit_framework links: real library files (imported targets) and their include folders.
+  set(libraries "")
+  set(system_includes ${OpenCV_INCLUDE_DIRS})
+  get_target_property(framework_links kit_framework LINK_LIBRARIES)
+  foreach(lib IN LISTS framework_links)
+    if(TARGET ${lib})
+      get_target_property(type ${lib} TYPE)
+      if(NOT type STREQUAL "INTERFACE_LIBRARY")
+        list(APPEND libraries "$<TARGET_LINKER_FILE:${lib}>")
+      endif()
+      get_target_property(lib_includes ${lib} INTERFACE_INCLUDE_DIRECTORIES)
+      if(lib_includes)
+        list(APPEND system_includes ${lib_includes})
+      endif()
+    else()
+      list(APPEND libraries "${lib}")
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES system_includes)
+  list(REMOVE_ITEM system_includes "/usr/include")
+
+  kit_manifest_json_string("${KIT_ROOT}" root)
+  kit_manifest_json_string("${CMAKE_BINARY_DIR}" build_dir)
+  kit_manifest_json_string("${CMAKE_CXX_COMPILER}" compiler)
+  kit_manifest_json_list(flags_json ${flags})
+  kit_manifest_json_list(link_options_json ${link_options})
+  kit_manifest_json_list(includes_json ${system_includes})
+  kit_manifest_json_list(libraries_json ${libraries})
+  if(KIT_SANITIZE)
+    set(sanitize true)
+  else()
+    set(sanitize false)
+  endif()
+
+  get_property(assignments GLOBAL PROPERTY KIT_ASSIGNMENTS)
+  set(assignment_entries "")
+  foreach(a IN LISTS assignments)
+    get_property(tasks GLOBAL PROPERTY KIT_${a}_TASKS)
+    get_property(upstream GLOBAL PROPERTY KIT_${a}_UPSTREAM)
+    get_property(fills GLOBAL PROPERTY KIT_${a}_FILLS)
+    kit_include_dirs(${a} include_dirs)
+    set(task_entries "")
+    foreach(task IN LISTS tasks)
+      set(stub "${KIT_ROOT}/assignments/${a}/${task}")
+      set_property(DIRECTORY "${KIT_ROOT}" APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${stub}")
+      file(STRINGS "${stub}" marker REGEX "^// A[0-9]+T[0-9]+[^:]*:" LIMIT_COUNT 1)
+      if(NOT marker MATCHES "^// (A[0-9]+T[0-9]+)[^:]*: *(.*)$")
+        message(FATAL_ERROR "${stub}: no task marker (a first line like \"// ${a}T1: what it is\")")
+      endif()
+      kit_manifest_json_string("${CMAKE_MATCH_1}" id)
+      kit_manifest_json_string("${task}" task_file)
+      kit_manifest_json_string("${CMAKE_MATCH_2}" title)
+      list(APPEND task_entries "{\"id\": ${id}, \"file\": ${task_file}, \"title\": ${title}}")
+    endforeach()
+    list(JOIN task_entries ",\n        " task_json)
+    kit_manifest_json_list(upstream_json ${upstream})
+    kit_manifest_json_list(include_json ${include_dirs})
+    if(fills)
+      set(fills_json true)
+    else()
+      set(fills_json false)
+    endif()
+    list(APPEND assignment_entries "\"${a}\": {
+      \"tasks\": [
+        ${task_json}],
+      \"upstream\": ${upstream_json},
+      \"include_dirs\": ${include_json},
+      \"fills_triangles\": ${fills_json}}")
+  endforeach()
+  list(JOIN assignment_entries ",\n    " assignments_json)
+
+  file(GENERATE OUTPUT "${file}" CONTENT "{
+  \"root\": ${root},
+  \"build_dir\": ${build_dir},
+  \"compiler\": ${compiler},
+  \"compile_flags\": ${flags_json},
+  \"link_options\": ${link_options_json},
+  \"system_include_dirs\": ${includes_json},
+  \"framework_archive\": \"$<TARGET_FILE:kit_framework>\",
+  \"libraries\": ${libraries_json},
+  \"sanitize\": ${sanitize},
+  \"assignments\": {
+    ${assignments_json}}
+}
+")
 endfunction()

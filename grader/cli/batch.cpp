@@ -1,0 +1,157 @@
+#include "batch.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+
+#include "atomic_file.h"
+#include "grade.h"
+#include "gradebook.h"
+#include "job_pool.h"
+#include "results.h"
+#include "submission_output.h"
+#include "temp_dir.h"
+
+namespace grader {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), ::tolower);
+  return text;
+}
+
+std::string points(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
+
+}  // namespace
+
+std::vector<batch_entry> list_submissions(const fs::path& folder) {
+  std::vector<fs::path> paths;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name[0] == '.' || name == "__MACOSX") continue;
+    const std::string extension = lower(entry.path().extension().string());
+    if (entry.is_directory() || (entry.is_regular_file() && (extension == ".zip" || extension == ".cpp"))) {
+      paths.push_back(entry.path());
+    }
+  }
+  std::sort(paths.begin(), paths.end());
+  std::vector<batch_entry> entries;
+  std::set<std::string> used;
+  for (const fs::path& p : paths) {
+    std::string name = lower(p.extension().string()) == ".zip" ? p.stem().string() : p.filename().string();
+    if (used.count(name)) name = p.filename().string();
+    while (used.count(name)) name += "_";
+    used.insert(name);
+    entries.push_back({p, name});
+  }
+  return entries;
+}
+
+int run_batch(const manifest& kit, const batch_options& options, const sandbox& box, std::ostream& out,
+              std::ostream& log) {
+  if (!fs::is_directory(options.folder)) {
+    throw std::invalid_argument("no such folder of submissions: " + options.folder.string());
+  }
+  const fs::path folder = fs::canonical(options.folder);
+  make_folder(options.out);
+  const fs::path results = fs::canonical(options.out);
+  if (results == folder || results.string().rfind(folder.string() + "/", 0) == 0) {
+    throw std::invalid_argument("--out must not be inside the folder of submissions");
+  }
+  remove_leftovers(results);
+
+  const std::vector<batch_entry> entries = list_submissions(folder);
+  std::vector<size_t> pending;
+  for (size_t i = 0; i < entries.size(); ++i) {
+    if (options.force || !fs::exists(results / entries[i].name / "results.json")) pending.push_back(i);
+  }
+  log << "grader batch: " << entries.size() << " submissions in " << folder.string() << ", "
+      << entries.size() - pending.size() << " already graded" << (options.force ? "" : " (--force grades them again)")
+      << ", " << pending.size() << " to grade with " << options.jobs << " job(s)\n";
+
+  const grading_context context = prepare_grading(kit, options.assignment, options.test_dirs, options.jobs, box, &log);
+  std::vector<test_spec> tests;
+  for (const prepared_test& t : context.tests) tests.push_back(t.spec);
+  const double max = max_points(tests);
+
+  const std::unique_ptr<temp_dir> work_dir = make_work_dir();
+  const fs::path work = work_dir->path();
+  std::mutex print;
+  size_t done = 0;
+  std::vector<std::string> errors;
+  const auto start = std::chrono::steady_clock::now();
+  parallel_for(pending.size(), options.jobs, [&](size_t k) {
+    const batch_entry& entry = entries[pending[k]];
+    const auto began = std::chrono::steady_clock::now();
+    std::string line;
+    try {
+      const fs::path target = results / entry.name;
+      if (!fs::exists(target / "results.json")) {
+        std::error_code error;
+        fs::remove_all(target, error);  // a half-graded folder of a killed run
+      }
+      const grading_result r = grade_into(context, entry.path, entry.path.filename().string(), target, work, 1);
+      const double score = total_score(r);
+      char seconds[32];
+      std::snprintf(seconds, sizeof(seconds), "%.1f s",
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
+      line = entry.name + ": " + points(std::round(score * 100) / 100) + " / " + points(max) + " (" + seconds +
+             (r.build_ok ? "" : ", build errors") + ")";
+    } catch (const std::exception& e) {
+      line = entry.name + ": GRADER ERROR: " + e.what();
+      std::lock_guard<std::mutex> lock(print);
+      errors.push_back(line);
+    }
+    std::lock_guard<std::mutex> lock(print);
+    ++done;
+    log << "[" << done << "/" << pending.size() << "] " << line << "\n" << std::flush;
+  });
+  std::vector<std::string> names;
+  for (const batch_entry& e : entries) names.push_back(e.name);
+  const std::vector<gradebook_row> rows = read_gradebook(results, names, tests);
+  write_file_atomic(results / "gradebook.csv", gradebook_csv(rows, tests));
+
+  size_t width = 10;
+  for (const std::string& n : names) width = std::max(width, n.size());
+  out << std::left << std::setw(int(width)) << "submission"
+      << "  score\n";
+  double sum = 0;
+  size_t graded = 0;
+  for (const gradebook_row& row : rows) {
+    out << std::left << std::setw(int(width)) << row.submission << "  "
+        << (row.graded ? points(row.total) + " / " + points(max) : std::string("not graded"));
+    if (!row.mistakes.empty()) {
+      out << "  (";
+      for (size_t i = 0; i < row.mistakes.size(); ++i) out << (i ? ", " : "") << row.mistakes[i];
+      out << ")";
+    }
+    out << "\n";
+    if (row.graded) {
+      sum += row.total;
+      ++graded;
+    }
+  }
+  char mean[64];
+  std::snprintf(mean, sizeof(mean), "%.2f", graded ? sum / double(graded) : 0.0);
+  out << graded << " of " << rows.size() << " graded, mean " << mean << " / " << points(max) << "; "
+      << (results / "gradebook.csv").string() << "; " << std::fixed << std::setprecision(1)
+      << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+  for (const std::string& e : errors) log << e << "\n";
+  return errors.empty() ? 0 : 3;
+}
+
+}  // namespace grader

@@ -1,0 +1,62 @@
+#pragma once
+
+// Compiling task files and linking drivers like the kit's CMake does (same compiler, flags and
+// libraries, from the manifest). A student's file is compiled inside the sandbox, seeing only
+// the staged submission (/src), a copy of the kit's headers (/kit) and /usr; the link runs in the
+// sandbox too, on the objects it is handed. Reference and driver sources are trusted and are
+// compiled directly.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "manifest.h"
+#include "sandbox.h"
+
+namespace grader {
+
+struct toolchain {
+  std::string compiler;            // the real path of the manifest's compiler (under /usr)
+  std::vector<std::string> flags;  // the kit's flags plus diagnostics settings
+  std::vector<std::string> link_options;
+  std::vector<std::string> libraries;
+  std::filesystem::path framework_archive;
+  bool sanitize = false;  // a sanitizer build: no address-space limit (the sanitizers reserve terabytes)
+};
+toolchain make_toolchain(const manifest& kit);
+
+// The headers a task file may include, copied into the reference cache: kit/<a>/*.h for the
+// assignment and its upstream ones, kit/framework/*.h, and a precompiled header kit/pch/.
+struct kit_headers {
+  std::filesystem::path dir;
+  std::vector<std::string> include_subdirs;  // in search order: "a2", "a1", "framework"
+  std::string pch;                           // "pch/kit_pch.h", or empty when none was built
+};
+
+struct build_step {
+  bool ok = false;
+  std::string log;  // the compiler's or linker's messages, trimmed
+  double wall_s = 0;
+};
+
+// /src/<file> -> <object_dir>/<file>.o. Rejects an object whose dependencies include anything
+// outside /src, /kit and /usr (a second line of defence when bubblewrap is not available).
+build_step compile_student(const toolchain& tools, const kit_headers& headers, const std::filesystem::path& staging,
+                           const std::string& file, const std::filesystem::path& object_dir, const sandbox& box);
+
+// A trusted source (reference, driver) with the kit's headers plus extra include folders.
+build_step compile_trusted(const toolchain& tools, const kit_headers& headers, const std::filesystem::path& source,
+                           const std::vector<std::filesystem::path>& extra_includes,
+                           const std::filesystem::path& object);
+
+// The precompiled header of kit_headers (trusted).
+build_step compile_pch(const toolchain& tools, const std::filesystem::path& header);
+
+// objects + the framework archive + its libraries -> output, in the sandbox.
+build_step link_program(const toolchain& tools, const std::vector<std::filesystem::path>& objects,
+                        const std::filesystem::path& output, const sandbox& box);
+
+// At most max_lines lines and max_bytes bytes, saying how much was cut.
+std::string trim_log(const std::string& log, std::size_t max_lines = 40, std::size_t max_bytes = 6000);
+
+}  // namespace grader

@@ -1,0 +1,54 @@
+#include "content_hash.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <vector>
+
+namespace grader {
+namespace fs = std::filesystem;
+
+content_hash& content_hash::add(std::string_view bytes) {
+  for (unsigned char c : bytes) {
+    state_ ^= c;
+    state_ *= 1099511628211ull;
+  }
+  // A separator, so that ("ab", "c") and ("a", "bc") differ.
+  const std::string size = "|" + std::to_string(bytes.size()) + "|";
+  for (unsigned char c : size) {
+    state_ ^= c;
+    state_ *= 1099511628211ull;
+  }
+  return *this;
+}
+
+content_hash& content_hash::add_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return add("<missing " + file.string() + ">");
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return add(content);
+}
+
+content_hash& content_hash::add_tree(const fs::path& root) {
+  std::vector<fs::path> files;
+  std::error_code error;
+  for (auto it = fs::recursive_directory_iterator(root, error); !error && it != fs::recursive_directory_iterator();
+       it.increment(error)) {
+    if (it->is_regular_file()) files.push_back(fs::relative(it->path(), root));
+  }
+  std::sort(files.begin(), files.end());
+  add("tree " + root.filename().string());
+  for (const fs::path& file : files) {
+    add(file.generic_string());
+    add_file(root / file);
+  }
+  return *this;
+}
+
+std::string content_hash::hex() const {
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(state_));
+  return text;
+}
+
+}  // namespace grader

@@ -1,0 +1,26 @@
+#pragma once
+
+// A content hash for cache keys (the reference's outputs, docs/grader.md): FNV-1a, 64 bits,
+// over names and contents in a fixed order. It tells versions of the instructor's own files
+// apart; it is not a defence against forged collisions (nothing a student sends is hashed).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace grader {
+
+class content_hash {
+ public:
+  content_hash& add(std::string_view bytes);
+  content_hash& add_file(const std::filesystem::path& file);  // its bytes (a missing file counts as such)
+  // Every regular file under root, by relative path in sorted order, names and contents.
+  content_hash& add_tree(const std::filesystem::path& root);
+  std::string hex() const;  // 16 hex digits
+
+ private:
+  std::uint64_t state_ = 14695981039346656037ull;
+};
+
+}  // namespace grader

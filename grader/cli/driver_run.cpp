@@ -1,0 +1,76 @@
+#include "driver_run.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "atomic_file.h"
+#include "temp_dir.h"
+
+namespace grader {
+namespace fs = std::filesystem;
+
+process_limits run_limits(const driver_limits& limits) {
+  process_limits l;
+  l.cpu_s = limits.time_limit_s;
+  l.wall_s = std::max(2 * limits.time_limit_s, limits.time_limit_s + 2);
+  l.address_space = limits.sanitize ? 0 : 1ull << 30;  // filling 1 GiB takes this machine ~3 s of CPU
+  l.file_size = 64ull << 20;
+  l.processes = 32;
+  l.capture_bytes = 64 * 1024;
+  l.output_kill_bytes = 16ull << 20;
+  return l;
+}
+
+nlohmann::json driver_input(const nlohmann::json& input, const std::string& id) {
+  nlohmann::json with_id = input.is_object() ? input : nlohmann::json{{"value", input}};
+  with_id["id"] = id;
+  return with_id;
+}
+
+driver_run run_driver(const fs::path& driver, const nlohmann::json& input, const fs::path& job_dir,
+                      const driver_limits& limits, const sandbox& box) {
+  make_folder(job_dir);
+  const fs::path out = job_dir / "out";
+  make_folder(out);
+  write_file_atomic(job_dir / "input.json", input.dump(1));
+  const sandbox_mount binary{driver, "/job/driver", false};
+  const sandbox_mount input_file{job_dir / "input.json", "/job/input.json", false};
+  const sandbox_mount out_dir{out, "/job/out", true};
+  sandbox_request request;
+  request.argv = {box.visible(binary), box.visible(input_file), box.visible(out_dir)};
+  request.mounts = {binary, input_file, out_dir};
+  request.cwd = out_dir.inside;
+  request.limits = run_limits(limits);
+  // The sanitizers reserve terabytes of address space, so RLIMIT_AS cannot bound them: their own
+  // RSS limit does (an unbounded allocation aborts at 2 GiB).
+  if (limits.sanitize) request.env = {"ASAN_OPTIONS=hard_rss_limit_mb=2048:detect_leaks=0"};
+  driver_run run;
+  run.outcome = box.run(request);
+
+  // Only regular files stay: links, pipes, sockets and devices are removed without being opened.
+  std::vector<fs::path> removed;
+  std::error_code error;
+  std::uintmax_t total = 0;
+  for (auto it = fs::recursive_directory_iterator(out, error); !error && it != fs::recursive_directory_iterator();
+       it.increment(error)) {
+    const fs::file_status status = it->symlink_status();
+    if (fs::is_directory(status)) continue;
+    if (fs::is_regular_file(status)) {
+      total += it->file_size();
+      continue;
+    }
+    removed.push_back(it->path());
+  }
+  for (const fs::path& p : removed) {
+    fs::remove(p, error);
+    run.notes += "removed " + fs::relative(p, out).string() + " from the output folder (not a regular file)\n";
+  }
+  if (total > (256ull << 20)) {
+    fs::remove_all(out, error);
+    fs::create_directories(out, error);
+    run.notes += "the output folder held more than 256 MiB; it was emptied\n";
+  }
+  return run;
+}
+
+}  // namespace grader

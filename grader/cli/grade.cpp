@@ -1,0 +1,399 @@
+#include "grade.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+#include <set>
+
+#include "driver_run.h"
+#include "intake.h"
+#include "job_pool.h"
+#include "symbols.h"
+#include "temp_dir.h"
+#include "zip_archive.h"
+
+namespace grader {
+namespace fs = std::filesystem;
+
+namespace {
+
+using clock = std::chrono::steady_clock;
+
+double seconds_since(clock::time_point start) { return std::chrono::duration<double>(clock::now() - start).count(); }
+
+// The assignment's own task files a test takes from the submission; tasks of upstream
+// assignments always come from the reference.
+std::vector<std::string> student_files_of(const test_spec& test, const manifest& kit, const assignment_info& a) {
+  std::vector<std::string> files;
+  for (const std::string& id : test.tasks) {
+    bool known = false;
+    for (const task_file& task : a.tasks) {
+      if (task.id == id) {
+        files.push_back(task.file);
+        known = true;
+      }
+    }
+    for (const auto& [owner, task] : kit.linked_tasks(a.name)) known = known || task.id == id;
+    if (!known) {
+      throw spec_error(test.file.string() + ": \"tasks\": " + id + " is not a task of " + a.name +
+                       " or of an assignment it builds on");
+    }
+  }
+  std::sort(files.begin(), files.end());
+  files.erase(std::unique(files.begin(), files.end()), files.end());
+  return files;
+}
+
+std::string join(const std::vector<std::string>& items, const std::string& separator) {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : separator) + item;
+  return text;
+}
+
+std::string excerpt(const std::string& text, size_t max_bytes, bool truncated) {
+  if (text.empty()) return "";
+  std::string cut = text.size() > max_bytes ? text.substr(0, max_bytes) : text;
+  if (truncated || text.size() > max_bytes) cut += "\n... (cut)";
+  return cut;
+}
+
+test_result failed(const test_spec& spec, const std::string& output) {
+  test_result t;
+  t.spec = spec;
+  t.status = "failed";
+  t.output = output;
+  return t;
+}
+
+}  // namespace
+
+grading_context prepare_grading(const manifest& kit, const std::string& assignment,
+                                const std::vector<fs::path>& extra_test_dirs, int jobs, const sandbox& box,
+                                std::ostream* log) {
+  grading_context context;
+  context.kit = &kit;
+  context.assignment = &kit.assignment(assignment);
+  context.box = &box;
+  context.tools = make_toolchain(kit);
+
+  std::vector<fs::path> dirs;
+  if (fs::is_directory(kit.tests_dir(assignment))) dirs.push_back(kit.tests_dir(assignment));
+  dirs.insert(dirs.end(), extra_test_dirs.begin(), extra_test_dirs.end());
+  const std::vector<test_spec> specs = load_tests(dirs, assignment);
+  if (specs.empty())
+    throw spec_error("no tests for " + assignment + " (looked in " + kit.tests_dir(assignment).string() + ")");
+
+  context.reference = prepare_reference(kit, context.tools, assignment, jobs, box, log);
+  for (const test_spec& spec : specs) {
+    prepared_test t;
+    t.spec = spec;
+    t.build = is_build_test(spec);
+    t.student_files = student_files_of(spec, kit, *context.assignment);
+    if (!t.build) t.mistakes = mistakes_for(spec);
+    t.mistake_outs.resize(t.mistakes.size());
+    context.tests.push_back(std::move(t));
+  }
+
+  // The reference's outputs: one run per test input and per mistake model with an input.
+  struct run {
+    size_t test;
+    int mistake;  // -1: the test's own input
+  };
+  std::vector<run> runs;
+  for (size_t i = 0; i < context.tests.size(); ++i) {
+    if (context.tests[i].build) continue;
+    runs.push_back({i, -1});
+    for (size_t m = 0; m < context.tests[i].mistakes.size(); ++m) {
+      if (!context.tests[i].mistakes[m].input.is_null()) runs.push_back({i, int(m)});
+    }
+  }
+  std::vector<reference_run> results(runs.size());
+  parallel_for(runs.size(), jobs, [&](size_t k) {
+    const prepared_test& t = context.tests[runs[k].test];
+    const nlohmann::json& input = runs[k].mistake < 0 ? t.spec.input : t.mistakes[size_t(runs[k].mistake)].input;
+    results[k] = reference_outputs(context.reference, driver_input(input, t.spec.id), t.spec.time_limit_s, box);
+  });
+  std::vector<std::vector<bool>> keep(context.tests.size());
+  for (size_t i = 0; i < context.tests.size(); ++i) keep[i].assign(context.tests[i].mistakes.size(), true);
+  for (size_t k = 0; k < runs.size(); ++k) {
+    prepared_test& t = context.tests[runs[k].test];
+    if (runs[k].mistake < 0) {
+      if (!results[k].ok) throw grader_fault("test " + t.spec.file.string() + ": " + results[k].message);
+      t.expected = results[k].out;
+    } else if (results[k].ok) {
+      t.mistake_outs[size_t(runs[k].mistake)] = results[k].out;
+    } else {
+      keep[runs[k].test][size_t(runs[k].mistake)] = false;
+      if (log)
+        *log << "grader: mistake model " << t.mistakes[size_t(runs[k].mistake)].id << " of " << t.spec.id
+             << " left out: " << results[k].message << "\n";
+    }
+  }
+  for (size_t i = 0; i < context.tests.size(); ++i) {
+    prepared_test& t = context.tests[i];
+    std::vector<mistake_model> models;
+    std::vector<fs::path> outs;
+    for (size_t m = 0; m < t.mistakes.size(); ++m) {
+      if (!keep[i][m]) continue;
+      models.push_back(t.mistakes[m]);
+      outs.push_back(t.mistake_outs[m]);
+    }
+    t.mistakes = std::move(models);
+    t.mistake_outs = std::move(outs);
+  }
+  return context;
+}
+
+grading_result grade_submission(const grading_context& context, const fs::path& submission, const std::string& label,
+                                const fs::path& image_dir, const fs::path& work_base, int jobs) {
+  const auto start = clock::now();
+  const manifest& kit = *context.kit;
+  const assignment_info& assignment = *context.assignment;
+  const sandbox& box = *context.box;
+  grading_result result;
+  result.assignment = assignment.name;
+  result.submission = label;
+  result.sandbox = box.mode_name();
+
+  temp_dir work(work_base, "grade-");
+  const fs::path staging = work.path() / "src";
+  const fs::path scratch = work.path() / "scratch";
+  make_folder(staging);
+  make_folder(scratch);
+  staged_submission staged;
+  try {
+    staged = intake(submission, kit, assignment, staging, scratch, box);
+  } catch (const submission_error& e) {
+    result.build_log = std::string("The submission could not be read: ") + e.what();
+    for (const prepared_test& t : context.tests) result.tests.push_back(failed(t.spec, result.build_log));
+    result.execution_time = seconds_since(start);
+    return result;
+  }
+  result.unknown_files = staged.unknown_files;
+  result.missing_files = staged.missing_files;
+  for (const std::string& note : staged.notes) result.build_log += "Submission: " + note + "\n";
+
+  // The student's objects, compiled in the sandbox: the files some test takes from them (all of
+  // them when a build test asks whether the whole submission builds).
+  std::set<std::string> needed;
+  for (const prepared_test& t : context.tests) {
+    if (t.build) {
+      for (const task_file& task : assignment.tasks) needed.insert(task.file);
+    } else {
+      needed.insert(t.student_files.begin(), t.student_files.end());
+    }
+  }
+  const std::vector<std::string> files(needed.begin(), needed.end());
+  const fs::path objects = work.path() / "obj";
+  make_folder(objects);
+  std::vector<build_step> compiled(files.size());
+  // Each compile gets its own writable folder: one file's compile cannot touch another's object.
+  const auto object_dir = [&](const std::string& file) { return objects / file; };
+  std::vector<object_symbols> symbols(files.size());
+  parallel_for(files.size(), jobs, [&](size_t i) {
+    make_folder(object_dir(files[i]));
+    compiled[i] =
+        compile_student(context.tools, context.reference.headers, staging, files[i], object_dir(files[i]), box);
+    if (compiled[i].ok) symbols[i] = read_symbols(object_dir(files[i]) / (files[i] + ".o"), box);
+  });
+  std::map<std::string, const build_step*> compile_of;
+  std::map<std::string, const object_symbols*> symbols_of;
+  for (size_t i = 0; i < files.size(); ++i) symbols_of[files[i]] = &symbols[i];
+  bool build_ok = true;
+  for (size_t i = 0; i < files.size(); ++i) {
+    compile_of[files[i]] = &compiled[i];
+    if (!compiled[i].ok) {
+      build_ok = false;
+      result.build_log += files[i] + " does not compile:\n" + compiled[i].log;
+    } else if (!compiled[i].log.empty()) {
+      result.build_log += files[i] + " compiles, with warnings:\n" + compiled[i].log;
+    }
+  }
+
+  // One driver per variant: the set of task files taken from the student.
+  struct variant {
+    std::vector<std::string> files;            // named by its tests: the student's
+    std::map<std::string, bool> own_siblings;  // other task files from the submission (true) or the stub (false)
+    std::string note;                          // why, for the feedback
+    fs::path binary;
+    build_step linked;
+    bool compiled = true;
+  };
+  // A task file a test does not name comes from the reference, except when a student file of the
+  // variant calls into it and it is not upstream of that file (an earlier task of the assignment,
+  // or another assignment's): then the student's own file is linked (the stub when it does not
+  // compile). So calling the reference's rasterize_triangle_msaa from rasterize_triangle earns nothing.
+  const auto index_of = [&](const std::string& file) {
+    for (size_t k = 0; k < assignment.tasks.size(); ++k) {
+      if (assignment.tasks[k].file == file) return k;
+    }
+    return assignment.tasks.size();
+  };
+  const auto add_siblings = [&](variant& v) {
+    std::vector<std::string> student_side = v.files;
+    for (size_t k = 0; k < student_side.size(); ++k) {
+      const std::string caller = student_side[k];
+      const object_symbols& calls = *symbols_of.at(caller);
+      for (const task_file& task : assignment.tasks) {
+        if (index_of(task.file) <= index_of(caller)) continue;  // upstream (or itself): the reference's is fair
+        if (std::find(student_side.begin(), student_side.end(), task.file) != student_side.end()) continue;
+        if (v.own_siblings.count(task.file)) continue;
+        const auto defined = context.reference.task_symbols.find(assignment.name + "/" + task.file);
+        if (defined == context.reference.task_symbols.end()) continue;
+        bool uses = false;
+        for (const std::string& symbol : calls.undefined) uses = uses || defined->second.count(symbol) > 0;
+        if (!uses) continue;
+        const auto compiled_it = compile_of.find(task.file);
+        const bool usable = compiled_it != compile_of.end() && compiled_it->second->ok;
+        v.own_siblings[task.file] = usable;
+        v.note +=
+            "Note: your " + caller + " calls into " + task.file + ", which this test does not grade, so " +
+            (usable ? "your own " + task.file : "the untouched stub of " + task.file + " (yours does not compile)") +
+            " was linked, not the reference's.\n";
+        if (usable) student_side.push_back(task.file);
+      }
+    }
+  };
+  std::map<std::vector<std::string>, size_t> variant_of;
+  std::vector<variant> variants;
+  for (const prepared_test& t : context.tests) {
+    if (t.build || variant_of.count(t.student_files)) continue;
+    variant v;
+    v.files = t.student_files;
+    for (const std::string& f : v.files) v.compiled = v.compiled && compile_of.at(f)->ok;
+    if (v.compiled) add_siblings(v);
+    variant_of[t.student_files] = variants.size();
+    variants.push_back(std::move(v));
+  }
+  parallel_for(variants.size(), jobs, [&](size_t i) {
+    variant& v = variants[i];
+    if (!v.compiled) return;
+    if (v.files.empty()) {
+      v.binary = context.reference.driver;
+      v.linked.ok = true;
+      return;
+    }
+    std::vector<fs::path> inputs = context.reference.common_objects;
+    for (const auto& [owner, task] : kit.linked_tasks(assignment.name)) {
+      const bool own = owner == assignment.name;
+      const bool named = own && std::find(v.files.begin(), v.files.end(), task.file) != v.files.end();
+      const auto sibling = own ? v.own_siblings.find(task.file) : v.own_siblings.end();
+      if (named || (sibling != v.own_siblings.end() && sibling->second)) {
+        inputs.push_back(object_dir(task.file) / (task.file + ".o"));
+      } else if (sibling != v.own_siblings.end()) {
+        inputs.push_back(context.reference.stub_objects.at(task.file));
+      } else {
+        inputs.push_back(context.reference.task_objects.at(owner + "/" + task.file));
+      }
+    }
+    const fs::path dir = work.path() / ("variant-" + std::to_string(i));
+    make_folder(dir);
+    v.binary = dir / "driver";
+    v.linked = link_program(context.tools, inputs, v.binary, box);
+  });
+  for (const variant& v : variants) {
+    if (v.compiled && !v.linked.ok) {
+      build_ok = false;
+      result.build_log += "The driver does not link with " + join(v.files, ", ") + ":\n" + v.linked.log;
+    }
+  }
+  result.build_ok = build_ok;
+  const double built_s = seconds_since(start);
+
+  // Every test: a sandboxed run, then the trusted comparison.
+  make_folder(image_dir);
+  result.tests.resize(context.tests.size());
+  parallel_for(context.tests.size(), jobs, [&](size_t i) {
+    const prepared_test& t = context.tests[i];
+    if (t.build) {
+      const evaluation e = evaluate_build(t.spec, build_ok, result.build_log);
+      test_result r;
+      r.spec = t.spec;
+      const double fraction = std::isfinite(e.fraction) ? std::clamp(e.fraction, 0.0, 1.0) : 0.0;
+      r.score = std::round(fraction * t.spec.points * 1e4) / 1e4;
+      r.status = fraction >= 1 - 1e-9 ? "passed" : "failed";
+      r.output = e.message;
+      result.tests[i] = std::move(r);
+      return;
+    }
+    const variant& v = variants[variant_of.at(t.student_files)];
+    if (!v.compiled) {
+      std::string text;
+      for (const std::string& f : v.files) {
+        if (!compile_of.at(f)->ok)
+          text += "Your " + f + " does not compile, so this test could not run:\n" + compile_of.at(f)->log;
+      }
+      result.tests[i] = failed(t.spec, text);
+      return;
+    }
+    if (!v.linked.ok) {
+      result.tests[i] = failed(t.spec, "The test's driver could not be linked with your " + join(v.files, ", ") +
+                                           ", so this test could not run:\n" + v.linked.log);
+      return;
+    }
+    const fs::path job = work.path() / "runs" / std::to_string(i);
+    const driver_run run =
+        run_driver(v.binary, driver_input(t.spec.input, t.spec.id), job, {t.spec.time_limit_s, kit.sanitize}, box);
+    test_result r;
+    r.spec = t.spec;
+    r.wall_s = run.outcome.wall_s;
+    r.cpu_s = run.outcome.cpu_s;
+    if (run.outcome.what == sandbox_outcome::kind::not_started) {
+      throw grader_fault("the test " + t.spec.id + " could not be run: " + run.outcome.describe());
+    }
+    if (!run.outcome.ok()) {
+      r.status = "failed";
+      r.output = "Your code " + run.outcome.describe() + "." + (v.note.empty() ? "" : "\n" + v.note);
+      if (!run.outcome.err.empty()) {
+        r.output += "\nIt wrote to stderr:\n" + excerpt(run.outcome.err, 2000, run.outcome.err_truncated);
+      }
+      if (!run.outcome.out.empty()) {
+        r.output += "\nIt wrote to stdout:\n" + excerpt(run.outcome.out, 1000, run.outcome.out_truncated);
+      }
+      result.tests[i] = std::move(r);
+      return;
+    }
+    evaluation e;
+    try {
+      e = evaluate(t.spec, job / "out", t.expected, t.mistakes, t.mistake_outs, image_dir);
+    } catch (const std::exception& error) {
+      e.fraction = 0;
+      e.message = std::string("The grader could not evaluate this test's outputs: ") + error.what();
+    }
+    const double fraction = std::isfinite(e.fraction) ? std::clamp(e.fraction, 0.0, 1.0) : 0.0;
+    r.score = std::round(fraction * t.spec.points * 1e4) / 1e4;
+    r.status = fraction >= 1 - 1e-9 ? "passed" : "failed";
+    r.output = e.message;
+    r.mistake = e.mistake;
+    if (e.mistake) {
+      for (const mistake_model& m : t.mistakes) {
+        if (m.id == *e.mistake && r.output.find(m.description) == std::string::npos) {
+          r.output += (r.output.empty() ? "" : "\n") + std::string("Classic mistake recognised: ") + m.description;
+        }
+      }
+    }
+    if (!run.notes.empty()) r.output += "\n" + run.notes;
+    if (!v.note.empty()) r.output += "\n" + v.note;
+    r.images = e.images;
+    result.tests[i] = std::move(r);
+  });
+  result.execution_time = seconds_since(start);
+  if (std::getenv("GRADER_TIMING")) {
+    double run_s = 0;
+    for (const test_result& t : result.tests) run_s += t.wall_s;
+    for (size_t i = 0; i < files.size(); ++i)
+      std::fprintf(stderr, "  compile %s %.2f s\n", files[i].c_str(), compiled[i].wall_s);
+    for (const variant& v : variants)
+      std::fprintf(stderr, "  link %s %.2f s\n", join(v.files, "+").c_str(), v.linked.wall_s);
+    std::fprintf(stderr,
+                 "grader timing: %s: intake+compile+link %.2f s, tests %.2f s (sum of runs %.2f s), total %.2f s\n",
+                 label.c_str(), built_s, result.execution_time - built_s, run_s, result.execution_time);
+  }
+  return result;
+}
+
+}  // namespace grader

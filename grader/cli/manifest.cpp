@@ -1,0 +1,106 @@
+#include "manifest.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+
+namespace grader {
+namespace fs = std::filesystem;
+
+const assignment_info& manifest::assignment(const std::string& name) const {
+  const auto found = assignments.find(name);
+  if (found != assignments.end()) return found->second;
+  std::string known;
+  for (const auto& [key, value] : assignments) known += (known.empty() ? "" : ", ") + key;
+  throw std::invalid_argument("unknown assignment \"" + name + "\" (known: " + known + ")");
+}
+
+std::vector<std::pair<std::string, task_file>> manifest::linked_tasks(const std::string& name) const {
+  std::vector<std::pair<std::string, task_file>> result;
+  std::set<std::string> seen;
+  const auto add = [&](const auto& self, const std::string& a) -> void {
+    const assignment_info& info = assignment(a);
+    for (const std::string& up : info.upstream) self(self, up);
+    for (const task_file& task : info.tasks) {
+      if (seen.insert(a + "/" + task.file).second) result.emplace_back(a, task);
+    }
+  };
+  add(add, name);
+  return result;
+}
+
+fs::path manifest::stub(const std::string& a, const std::string& file) const { return root / "assignments" / a / file; }
+fs::path manifest::reference(const std::string& a, const std::string& file) const {
+  return root / "reference" / a / file;
+}
+fs::path manifest::tests_dir(const std::string& a) const { return root / "grader" / "tests" / a; }
+fs::path manifest::drivers_dir() const { return root / "grader" / "drivers"; }
+fs::path manifest::cache_dir() const { return build_dir / "grader-cache"; }
+
+namespace {
+
+template <typename T>
+T field(const nlohmann::json& object, const char* key, const fs::path& file) {
+  if (!object.contains(key)) throw std::runtime_error(file.string() + ": the manifest has no \"" + key + "\"");
+  try {
+    return object.at(key).get<T>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + ": \"" + key + "\": " + e.what());
+  }
+}
+
+std::vector<fs::path> paths(const std::vector<std::string>& strings) { return {strings.begin(), strings.end()}; }
+
+}  // namespace
+
+manifest load_manifest(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in)
+    throw std::runtime_error("cannot read the grader's manifest " + file.string() + " (build the project first)");
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
+  manifest m;
+  m.file = file;
+  m.root = field<std::string>(json, "root", file);
+  m.build_dir = field<std::string>(json, "build_dir", file);
+  m.compiler = field<std::string>(json, "compiler", file);
+  m.compile_flags = field<std::vector<std::string>>(json, "compile_flags", file);
+  m.link_options = field<std::vector<std::string>>(json, "link_options", file);
+  m.system_include_dirs = paths(field<std::vector<std::string>>(json, "system_include_dirs", file));
+  m.framework_archive = field<std::string>(json, "framework_archive", file);
+  m.libraries = field<std::vector<std::string>>(json, "libraries", file);
+  m.sanitize = json.value("sanitize", false);
+  const nlohmann::json assignments = field<nlohmann::json>(json, "assignments", file);
+  for (const auto& [name, entry] : assignments.items()) {
+    assignment_info info;
+    info.name = name;
+    const nlohmann::json tasks = field<nlohmann::json>(entry, "tasks", file);
+    for (const auto& task : tasks) {
+      info.tasks.push_back({field<std::string>(task, "id", file), field<std::string>(task, "file", file),
+                            task.value("title", std::string())});
+    }
+    info.upstream = field<std::vector<std::string>>(entry, "upstream", file);
+    info.include_dirs = paths(field<std::vector<std::string>>(entry, "include_dirs", file));
+    info.fills_triangles = entry.value("fills_triangles", false);
+    m.assignments.emplace(name, std::move(info));
+  }
+  return m;
+}
+
+fs::path default_manifest_path() {
+  if (const char* env = std::getenv("GRADER_MANIFEST"); env && *env) return env;
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  if (error) return "grader/manifest.json";
+  return self.parent_path().parent_path() / "grader" / "manifest.json";
+}
+
+}  // namespace grader

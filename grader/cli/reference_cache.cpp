@@ -1,0 +1,298 @@
+#include "reference_cache.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+
+#include "atomic_file.h"
+#include "content_hash.h"
+#include "driver_run.h"
+#include "job_pool.h"
+#include "symbols.h"
+#include "temp_dir.h"
+
+namespace grader {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Bump when the layout or the way things are built changes: old entries are then ignored.
+constexpr const char* cache_format = "grader reference cache 2";
+
+// Headers every task file includes, precompiled once: Eigen dominates the compile time.
+constexpr const char* pch_content =
+    "// Precompiled for the grader's compiles of task files (grader/cli/reference_cache.cpp).\n"
+    "#include <Eigen/Dense>\n#include <algorithm>\n#include <array>\n#include <cmath>\n#include <functional>\n"
+    "#include <map>\n#include <string>\n#include <tuple>\n#include <vector>\n";
+
+std::vector<std::string> header_sources(const manifest& kit, const std::string& assignment) {
+  std::vector<std::string> subdirs;
+  for (const fs::path& dir : kit.assignment(assignment).include_dirs) subdirs.push_back(dir.filename().string());
+  subdirs.push_back("framework");
+  return subdirs;
+}
+
+fs::path header_source_dir(const manifest& kit, const std::string& assignment, const std::string& subdir) {
+  if (subdir == "framework") return kit.root / "framework";
+  for (const fs::path& dir : kit.assignment(assignment).include_dirs) {
+    if (dir.filename() == subdir) return dir;
+  }
+  return {};
+}
+
+// The driver's sources: <a>_driver.cpp and the shared sources of grader/drivers/ (any .cpp that
+// is not another assignment's driver).
+std::vector<fs::path> driver_sources(const manifest& kit, const std::string& assignment) {
+  const fs::path main = kit.drivers_dir() / (assignment + "_driver.cpp");
+  if (!fs::exists(main))
+    throw grader_fault("there is no driver for " + assignment + ": " + main.string() + " is missing");
+  std::vector<fs::path> sources = {main};
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(kit.drivers_dir(), error)) {
+    const std::string name = entry.path().filename().string();
+    const bool is_driver = name.size() > 11 && name.compare(name.size() - 11, 11, "_driver.cpp") == 0;
+    if (entry.path().extension() == ".cpp" && !is_driver) sources.push_back(entry.path());
+  }
+  std::sort(sources.begin() + 1, sources.end());
+  return sources;
+}
+
+std::string object_key(const std::string& assignment, const std::string& file) { return assignment + "/" + file; }
+
+// Describes a finished build for later processes (everything else is derived from the layout).
+nlohmann::json describe(const reference_build& b) {
+  nlohmann::json tasks = nlohmann::json::object();
+  for (const auto& [key, object] : b.task_objects) tasks[key] = object.string();
+  nlohmann::json common = nlohmann::json::array();
+  for (const fs::path& object : b.common_objects) common.push_back(object.string());
+  nlohmann::json stubs = nlohmann::json::object();
+  for (const auto& [file, object] : b.stub_objects) stubs[file] = object.string();
+  return {{"format", cache_format},
+          {"assignment", b.assignment},
+          {"hash", b.hash},
+          {"tasks", tasks},
+          {"symbols", b.task_symbols},
+          {"stubs", stubs},
+          {"common", common},
+          {"driver", b.driver.string()},
+          {"include_subdirs", b.headers.include_subdirs},
+          {"pch", b.headers.pch}};
+}
+
+// Paths recorded relative to the entry, so the folder can be renamed into place.
+reference_build load(const fs::path& dir, const nlohmann::json& j, bool sanitize) {
+  reference_build b;
+  b.dir = dir;
+  b.assignment = j.at("assignment");
+  b.hash = j.at("hash");
+  for (const auto& [key, object] : j.at("tasks").items()) b.task_objects[key] = dir / object.get<std::string>();
+  for (const auto& object : j.at("common")) b.common_objects.push_back(dir / object.get<std::string>());
+  b.task_symbols = j.at("symbols").get<std::map<std::string, std::set<std::string>>>();
+  for (const auto& [file, object] : j.at("stubs").items()) b.stub_objects[file] = dir / object.get<std::string>();
+  b.driver = dir / j.at("driver").get<std::string>();
+  b.headers.dir = dir / "kit";
+  b.headers.include_subdirs = j.at("include_subdirs").get<std::vector<std::string>>();
+  b.headers.pch = j.at("pch");
+  b.sanitize = sanitize;
+  return b;
+}
+
+class file_lock {
+ public:
+  explicit file_lock(const fs::path& file) : fd_(::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ >= 0) ::flock(fd_, LOCK_EX);
+  }
+  ~file_lock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+
+ private:
+  int fd_;
+};
+
+std::mutex build_mutex;  // threads of one process; the lock file is for other processes
+
+void build_into(const fs::path& dir, reference_build& b, const manifest& kit, const toolchain& tools, int jobs,
+                const sandbox& box, std::ostream* log) {
+  const std::string& a = b.assignment;
+  // kit/: copies of the headers, and the precompiled header.
+  b.headers.dir = dir / "kit";
+  b.headers.include_subdirs = header_sources(kit, a);
+  for (const std::string& sub : b.headers.include_subdirs) {
+    make_folder(b.headers.dir / sub);
+    for (const auto& entry : fs::directory_iterator(header_source_dir(kit, a, sub))) {
+      if (entry.path().extension() == ".h" && entry.is_regular_file()) {
+        fs::copy_file(entry.path(), b.headers.dir / sub / entry.path().filename());
+      }
+    }
+  }
+  make_folder(b.headers.dir / "pch");
+  write_file_atomic(b.headers.dir / "pch" / "kit_pch.h", pch_content);
+  if (log)
+    *log << "grader: building the reference of " << a << " (once; cached in " << dir.parent_path().string() << ")\n";
+  const build_step pch = compile_pch(tools, b.headers.dir / "pch" / "kit_pch.h");
+  if (pch.ok) {
+    b.headers.pch = "pch/kit_pch.h";
+  } else if (log) {
+    *log << "grader: no precompiled header (compiles will be slower):\n" << pch.log;
+  }
+
+  // The sources to compile, trusted: every linked task file's reference, the driver, fill_not_linked.
+  struct job {
+    fs::path source, object;
+    std::vector<fs::path> includes;
+    std::string key;  // task object key, "stub:<file>" for a stub, or empty for a common object
+  };
+  std::vector<job> jobs_list;
+  for (const auto& [owner, task] : kit.linked_tasks(a)) {
+    const fs::path object = fs::path("obj") / owner / (task.file + ".o");
+    jobs_list.push_back({kit.reference(owner, task.file), object, {}, object_key(owner, task.file)});
+  }
+  for (const fs::path& source : driver_sources(kit, a)) {
+    jobs_list.push_back({source,
+                         fs::path("obj") / "driver" / (source.filename().string() + ".o"),
+                         {kit.drivers_dir(), kit.root / "grader"},
+                         ""});
+  }
+  for (const task_file& task : kit.assignment(a).tasks) {
+    jobs_list.push_back(
+        {kit.stub(a, task.file), fs::path("obj") / "stubs" / (task.file + ".o"), {}, "stub:" + task.file});
+  }
+  if (!kit.assignment(a).fills_triangles) {
+    jobs_list.push_back(
+        {kit.root / "framework" / "fill_not_linked.cpp", fs::path("obj") / "extra" / "fill_not_linked.o", {}, ""});
+  }
+  for (const job& j : jobs_list) make_folder((dir / j.object).parent_path());
+  std::vector<build_step> steps(jobs_list.size());
+  parallel_for(jobs_list.size(), jobs, [&](size_t i) {
+    steps[i] = compile_trusted(tools, b.headers, jobs_list[i].source, jobs_list[i].includes, dir / jobs_list[i].object);
+  });
+  for (size_t i = 0; i < jobs_list.size(); ++i) {
+    if (!steps[i].ok) {
+      throw grader_fault("the grader's own source " + jobs_list[i].source.string() + " does not compile:\n" +
+                         steps[i].log);
+    }
+    const std::string& key = jobs_list[i].key;
+    if (key.empty()) {
+      b.common_objects.push_back(jobs_list[i].object);
+    } else if (key.rfind("stub:", 0) == 0) {
+      b.stub_objects[key.substr(5)] = jobs_list[i].object;
+    } else {
+      b.task_objects[key] = jobs_list[i].object;
+      b.task_symbols[key] = read_symbols(dir / jobs_list[i].object, box).defined;
+    }
+  }
+  std::vector<fs::path> objects;
+  for (const fs::path& o : b.common_objects) objects.push_back(dir / o);
+  for (const auto& [key, o] : b.task_objects) objects.push_back(dir / o);
+  make_folder(dir / "bin");
+  b.driver = fs::path("bin") / "driver";
+  const build_step linked = link_program(tools, objects, dir / b.driver, box);
+  if (!linked.ok) throw grader_fault("the reference driver of " + a + " does not link:\n" + linked.log);
+}
+
+}  // namespace
+
+std::string reference_hash(const manifest& kit, const std::string& assignment) {
+  content_hash h;
+  h.add(cache_format).add(assignment).add_file(kit.file);
+  h.add_tree(kit.root / "reference").add_tree(kit.root / "framework").add_tree(kit.drivers_dir());
+  for (const fs::path& dir : kit.assignment(assignment).include_dirs) {
+    std::vector<fs::path> headers;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().extension() == ".h") headers.push_back(entry.path());
+    }
+    std::sort(headers.begin(), headers.end());
+    for (const fs::path& header : headers) h.add(header.filename().string()).add_file(header);
+  }
+  for (const task_file& task : kit.assignment(assignment).tasks)
+    h.add(task.file).add_file(kit.stub(assignment, task.file));
+  h.add_file(kit.framework_archive);
+  return h.hex();
+}
+
+reference_build prepare_reference(const manifest& kit, const toolchain& tools, const std::string& assignment, int jobs,
+                                  const sandbox& box, std::ostream* log) {
+  const std::string hash = reference_hash(kit, assignment);
+  const fs::path base = kit.cache_dir() / assignment;
+  const fs::path dir = base / hash;
+  const auto finished = [&]() -> std::optional<reference_build> {
+    std::error_code error;
+    if (!fs::exists(dir / "build.json", error)) return std::nullopt;
+    try {
+      const nlohmann::json j = nlohmann::json::parse(read_file(dir / "build.json"));
+      if (j.value("format", "") != cache_format) return std::nullopt;
+      return load(dir, j, kit.sanitize);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+  };
+  if (auto done = finished()) return *done;
+
+  std::lock_guard<std::mutex> in_process(build_mutex);
+  make_folder(base);
+  file_lock across_processes(base / ".lock");
+  if (auto done = finished()) return *done;
+
+  const fs::path building = base / (hash + ".building-" + std::to_string(::getpid()));
+  std::error_code error;
+  fs::remove_all(building, error);
+  make_folder(building);
+  reference_build b;
+  b.assignment = assignment;
+  b.hash = hash;
+  try {
+    build_into(building, b, kit, tools, jobs, box, log);
+  } catch (...) {
+    fs::remove_all(building, error);
+    throw;
+  }
+  make_folder(building / "runs");
+  write_file_atomic(building / "build.json", describe(b).dump(2));
+  fs::remove_all(dir, error);  // a damaged earlier attempt
+  fs::rename(building, dir, error);
+  if (error) throw grader_fault("cannot move the reference build into " + dir.string() + ": " + error.message());
+  // Older entries of this assignment (and builds abandoned by killed processes) are dropped.
+  for (const auto& entry : fs::directory_iterator(base, error)) {
+    if (entry.is_directory() && entry.path() != dir) fs::remove_all(entry.path(), error);
+  }
+  auto done = finished();
+  if (!done) throw grader_fault("the reference build in " + dir.string() + " cannot be read back");
+  return *done;
+}
+
+reference_run reference_outputs(const reference_build& build, const nlohmann::json& input, double time_limit_s,
+                                const sandbox& box) {
+  static std::atomic<unsigned> counter{0};
+  const std::string key = content_hash().add(input.dump()).hex();
+  const fs::path done = build.dir / "runs" / key;
+  reference_run result;
+  result.out = done / "out";
+  std::error_code error;
+  if (fs::exists(done / "outcome.json", error)) {
+    result.ok = true;
+    return result;
+  }
+  const fs::path job = build.dir / "runs" / (".run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  fs::remove_all(job, error);
+  const driver_run run = run_driver(build.driver, input, job, {time_limit_s, build.sanitize}, box);
+  if (!run.outcome.ok()) {
+    result.message = "the reference driver " + run.outcome.describe() + " on the input of " +
+                     input.value("id", std::string("?")) + "\n" + trim_log(run.outcome.err, 20, 3000);
+    fs::remove_all(job, error);
+    return result;
+  }
+  write_file_atomic(job / "outcome.json",
+                    nlohmann::json{{"wall_s", run.outcome.wall_s}, {"cpu_s", run.outcome.cpu_s}}.dump());
+  fs::rename(job, done, error);
+  if (error) fs::remove_all(job, error);  // another process finished the same run first
+  result.ok = fs::exists(done / "outcome.json");
+  if (!result.ok) result.message = "cannot store the reference's outputs in " + done.string();
+  return result;
+}
+
+}  // namespace grader

@@ -1,0 +1,65 @@
+#pragma once
+
+// The reference side, built once and cached under <build>/grader-cache/<a>/<hash>/, where the
+// hash covers reference/, framework/ (and its built archive), grader/drivers/, the assignments'
+// headers and the manifest:
+//   kit/        the headers a task file may include, and the precompiled header
+//   obj/        the reference's object of every task file the assignment links, the driver's
+//               objects, and the untouched stubs' objects (obj/stubs/)
+//   bin/driver  the driver linked with every reference task file
+//   runs/<h>/   the reference driver's outputs for one input (a test's, or a mistake model's),
+//               content-addressed by a hash of that input, so a new or changed test file only
+//               adds a run
+// Other grader processes may build the same entry at the same time: a lock file serialises the
+// build and every entry appears by an atomic rename.
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "compile.h"
+#include "manifest.h"
+#include "sandbox.h"
+
+namespace grader {
+
+struct reference_build {
+  std::string assignment;
+  std::string hash;
+  std::filesystem::path dir;
+  kit_headers headers;
+  std::map<std::string, std::filesystem::path> task_objects;  // "<a>/<task file>" -> reference object
+  std::map<std::string, std::set<std::string>> task_symbols;  // "<a>/<task file>" -> what it defines
+  std::map<std::string, std::filesystem::path> stub_objects;  // "<task file>" -> the untouched stub's object
+  std::vector<std::filesystem::path> common_objects;          // the driver's (and fill_not_linked's)
+  std::filesystem::path driver;                               // linked with every reference task file
+  bool sanitize = false;
+};
+
+// A fault of the grader's own side (the reference or a driver does not build or run): not the
+// student's, so the grader stops with a non-zero status.
+struct grader_fault : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string reference_hash(const manifest& kit, const std::string& assignment);
+
+// Builds what is missing; `log` (may be null) hears what is being built.
+reference_build prepare_reference(const manifest& kit, const toolchain& tools, const std::string& assignment, int jobs,
+                                  const sandbox& box, std::ostream* log);
+
+struct reference_run {
+  std::filesystem::path out;  // the driver's output folder
+  bool ok = false;
+  std::string message;  // when not ok: what happened
+};
+
+// The reference driver's outputs for `input` (already holding the test's id), run now if missing.
+reference_run reference_outputs(const reference_build& build, const nlohmann::json& input, double time_limit_s,
+                                const sandbox& box);
+
+}  // namespace grader

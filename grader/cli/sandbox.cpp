@@ -1,0 +1,295 @@
+#include "sandbox.h"
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace grader {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int nobody = 65534;
+const char* const bwrap_path = "/usr/bin/bwrap";
+const char* const prlimit_path = "/usr/bin/prlimit";
+
+std::string mib(std::uint64_t bytes) { return std::to_string(bytes / (1024 * 1024)) + " MiB"; }
+
+std::string seconds(double s) {
+  std::ostringstream out;
+  out.precision(s < 10 ? 2 : 3);
+  out << s << " s";
+  return out.str();
+}
+
+// The system's top-level folders that are symlinks into /usr on a merged-/usr system, or real
+// folders to bind read-only on an older one.
+void add_system_folders(std::vector<std::string>& args) {
+  args.insert(args.end(), {"--ro-bind", "/usr", "/usr"});
+  for (const char* top : {"/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"}) {
+    std::error_code error;
+    const fs::file_status status = fs::symlink_status(top, error);
+    if (error || !fs::exists(status)) continue;
+    if (fs::is_symlink(status)) {
+      args.insert(args.end(), {"--symlink", fs::read_symlink(top).string(), top});
+    } else if (fs::is_directory(status)) {
+      args.insert(args.end(), {"--ro-bind", top, top});
+    }
+  }
+  // The dynamic loader's cache: how libraries under /usr/lib/<triplet> are found.
+  args.insert(args.end(), {"--ro-bind-try", "/etc/ld.so.cache", "/etc/ld.so.cache"});
+}
+
+std::vector<std::string> bubblewrap_prefix(const std::vector<sandbox_mount>& mounts, const std::string& cwd,
+                                           const std::vector<std::string>& env = {}) {
+  std::vector<std::string> args = {bwrap_path,      "--unshare-all", "--die-with-parent",
+                                   "--new-session", "--hostname",    "sandbox"};
+  add_system_folders(args);
+  args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev", "--size", std::to_string(64 << 20), "--tmpfs", "/tmp"});
+  for (const sandbox_mount& m : mounts) {
+    args.insert(args.end(), {m.writable ? "--bind" : "--ro-bind", m.host.string(), m.inside});
+  }
+  args.insert(args.end(), {"--chdir", cwd.empty() ? "/tmp" : cwd, "--clearenv", "--setenv", "PATH", "/usr/bin:/bin",
+                           "--setenv", "HOME", "/tmp", "--setenv", "TMPDIR", "/tmp", "--setenv", "LC_ALL", "C"});
+  for (const std::string& e : env) {
+    const size_t equals = e.find('=');
+    if (equals != std::string::npos) args.insert(args.end(), {"--setenv", e.substr(0, equals), e.substr(equals + 1)});
+  }
+  args.push_back("--");
+  return args;
+}
+
+bool running_as_root() { return ::geteuid() == 0; }
+
+// A user id no account uses, one per rlimits run when the grader is root: its processes can be
+// counted (RLIMIT_NPROC) and all killed afterwards.
+int throwaway_uid() {
+  static std::atomic<unsigned> counter{0};
+  return int(2000000000u + (unsigned(::getpid()) % 100000u) * 100u + counter++ % 100u);
+}
+
+// Kills every process of `uid`: a helper that becomes that user and sends SIGKILL to all it may
+// signal (kill(-1) never hits the sender itself). Twice, for processes forked in between.
+void kill_all_of(int uid) {
+  for (int round = 0; round < 2; ++round) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      if (::setgid(gid_t(uid)) == 0 && ::setuid(uid_t(uid)) == 0) ::kill(-1, SIGKILL);
+      ::_exit(0);
+    }
+    if (pid > 0) {
+      int status;
+      ::waitpid(pid, &status, 0);
+    }
+  }
+}
+
+int processes_of_current_user() {
+  int count = 0;
+  const uid_t me = ::getuid();
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator("/proc", error)) {
+    struct stat st;
+    if (::stat(entry.path().c_str(), &st) == 0 && st.st_uid == me &&
+        entry.path().filename().string().find_first_not_of("0123456789") == std::string::npos) {
+      ++count;
+    }
+  }
+  return count;
+}
+
+void chown_tree(const fs::path& root, int uid) {
+  ::lchown(root.c_str(), uid_t(uid), gid_t(uid));
+  std::error_code error;
+  if (!fs::is_directory(fs::symlink_status(root, error))) return;
+  for (auto it = fs::recursive_directory_iterator(root, error); !error && it != fs::recursive_directory_iterator();
+       it.increment(error)) {
+    ::lchown(it->path().c_str(), uid_t(uid), gid_t(uid));
+  }
+}
+
+bool contains(const std::string& text, const char* what) { return text.find(what) != std::string::npos; }
+
+std::string& probe_note() {
+  static std::string note;
+  return note;
+}
+
+sandbox_mode probe() {
+  if (const char* forced = std::getenv("GRADER_SANDBOX")) {
+    if (std::string(forced) == "rlimits") {
+      probe_note() = "the rlimits mode was asked for ($GRADER_SANDBOX=rlimits)";
+      return sandbox_mode::rlimits;
+    }
+  }
+  if (::access(bwrap_path, X_OK) != 0) {
+    probe_note() = std::string(bwrap_path) + " is not installed (Debian package bubblewrap)";
+    return sandbox_mode::rlimits;
+  }
+  process_spec spec;
+  spec.argv = bubblewrap_prefix({}, "");
+  spec.argv.push_back("/usr/bin/true");
+  spec.limits.wall_s = 20;
+  if (running_as_root()) spec.uid = spec.gid = nobody;
+  const process_result result = run_process(spec);
+  if (result.exited && result.exit_code == 0) return sandbox_mode::bubblewrap;
+  const std::string why = result.err.substr(0, result.err.find('\n'));
+  probe_note() = "bubblewrap does not work here (" + (why.empty() ? result.start_error : why) +
+                 "); it needs unprivileged user namespaces, which some containers forbid";
+  return sandbox_mode::rlimits;
+}
+
+}  // namespace
+
+std::string sandbox_outcome::describe() const {
+  switch (what) {
+    case kind::ok:
+      return "ran normally";
+    case kind::exit_status:
+      return "exited with status " + std::to_string(exit_code) + " (an error it reported itself; see its stderr)";
+    case kind::crashed: {
+      std::string text = "crashed: " + signal_name(signal);
+      if (signal == SIGSEGV || signal == SIGBUS) text += ", an access outside an array or through a bad pointer?";
+      if (signal == SIGABRT) text += ", a failed assertion or an uncaught exception?";
+      if (signal == SIGFPE) text += ", an integer division by zero?";
+      return text;
+    }
+    case kind::timed_out:
+      return "ran out of time: stopped after " + seconds(wall_s) + " (" + detail + "); an endless loop?";
+    case kind::cpu_limit:
+      return "used more CPU time than allowed (" + detail + "); an endless loop?";
+    case kind::memory_limit:
+      return "ran out of memory (" + detail + "); memory allocated without bound?";
+    case kind::output_limit:
+      return "hit an output limit: " + detail;
+    case kind::not_started:
+      return "could not be started: " + detail;
+  }
+  return "?";
+}
+
+const sandbox& sandbox::instance() {
+  static const sandbox probed(probe());
+  return probed;
+}
+
+sandbox::sandbox(sandbox_mode mode) : mode_(mode) {}
+
+std::string sandbox::fallback_reason() {
+  instance();
+  return probe_note();
+}
+
+std::string sandbox::visible(const sandbox_mount& mount) const {
+  return mode_ == sandbox_mode::bubblewrap ? mount.inside : mount.host.string();
+}
+
+sandbox_outcome sandbox::run(const sandbox_request& request) const {
+  process_spec spec;
+  spec.limits = request.limits;
+  int run_uid = -1;
+  fs::path private_tmp;
+  if (mode_ == sandbox_mode::bubblewrap) {
+    spec.argv = bubblewrap_prefix(request.mounts, request.cwd, request.env);
+    if (request.limits.processes > 0 && ::access(prlimit_path, X_OK) == 0) {
+      // Inside bubblewrap's user namespace the count is of that namespace's processes only.
+      const std::string n = std::to_string(request.limits.processes);
+      spec.argv.insert(spec.argv.end(), {prlimit_path, "--nproc=" + n + ":" + n, "--"});
+      spec.limits.processes = 0;
+    }
+    spec.sockets = process_spec::network::unix_and_netlink;
+    if (running_as_root()) run_uid = nobody;
+  } else {
+    char pattern[] = "/tmp/grader-sandbox-XXXXXX";
+    if (!::mkdtemp(pattern)) throw std::runtime_error("cannot create a private temporary folder in /tmp");
+    private_tmp = pattern;
+    spec.sockets = process_spec::network::none;
+    if (running_as_root()) {
+      run_uid = throwaway_uid();
+      chown_tree(private_tmp, run_uid);
+    } else if (spec.limits.processes > 0) {
+      spec.limits.processes += processes_of_current_user();  // the limit counts every process of the user
+    }
+    spec.env = {"PATH=/usr/bin:/bin", "HOME=" + private_tmp.string(), "TMPDIR=" + private_tmp.string(), "LC_ALL=C"};
+    spec.env.insert(spec.env.end(), request.env.begin(), request.env.end());
+    spec.cwd = private_tmp.string();
+    for (const sandbox_mount& m : request.mounts) {
+      if (!request.cwd.empty() && m.inside == request.cwd) spec.cwd = m.host.string();
+    }
+  }
+  if (run_uid >= 0) {
+    spec.uid = spec.gid = run_uid;
+    for (const sandbox_mount& m : request.mounts) {
+      if (m.writable) chown_tree(m.host, run_uid);
+    }
+  }
+  spec.argv.insert(spec.argv.end(), request.argv.begin(), request.argv.end());
+
+  const process_result r = run_process(spec);
+  if (mode_ == sandbox_mode::rlimits) {
+    if (run_uid >= 0) kill_all_of(run_uid);
+    std::error_code ignored;
+    fs::remove_all(private_tmp, ignored);
+  }
+
+  sandbox_outcome o;
+  o.out = r.out;
+  o.err = r.err;
+  o.out_truncated = r.out_bytes > r.out.size();
+  o.err_truncated = r.err_bytes > r.err.size();
+  o.wall_s = r.wall_s;
+  o.cpu_s = r.cpu_s;
+  o.exit_code = r.exit_code;
+  o.signal = r.signal;
+  if (mode_ == sandbox_mode::bubblewrap && r.exited) {
+    // bubblewrap reports a command killed by signal s as exit status 128 + s; its own set-up
+    // failures as status 1 with a "bwrap:" message.
+    if (r.exit_code > 128 && r.exit_code < 128 + 65) {
+      o.signal = r.exit_code - 128;
+    } else if (r.exit_code == 1 && r.err.rfind("bwrap:", 0) == 0) {
+      o.what = sandbox_outcome::kind::not_started;
+      o.detail = r.err.substr(0, r.err.find('\n'));
+      return o;
+    }
+  }
+  const process_limits& l = request.limits;
+  if (!r.started) {
+    o.what = sandbox_outcome::kind::not_started;
+    o.detail = r.start_error;
+  } else if (r.wall_timeout) {
+    o.what = sandbox_outcome::kind::timed_out;
+    o.detail = "the limit is " + seconds(l.wall_s) + " of wall-clock time";
+  } else if (r.output_flood) {
+    o.what = sandbox_outcome::kind::output_limit;
+    o.detail = "it printed more than " + mib(l.output_kill_bytes) + " and was stopped";
+  } else if (o.signal == SIGXFSZ) {
+    o.what = sandbox_outcome::kind::output_limit;
+    o.detail = "it tried to write a file larger than " + mib(l.file_size);
+  } else if (o.signal == SIGXCPU || (o.signal == SIGKILL && l.cpu_s > 0 && r.cpu_s >= std::ceil(l.cpu_s) - 0.05)) {
+    o.what = sandbox_outcome::kind::cpu_limit;
+    o.detail = "the limit is " + seconds(std::ceil(l.cpu_s)) + " of CPU time";
+  } else if ((o.signal != 0 || r.exit_code != 0) &&
+             (contains(r.err, "bad_alloc") || contains(r.err, "Cannot allocate memory") ||
+              contains(r.err, "out of memory") ||
+              (l.address_space > 0 && double(r.max_rss_kb) * 1024 > 0.8 * double(l.address_space)))) {
+    o.what = sandbox_outcome::kind::memory_limit;
+    o.detail = "the limit is " + mib(l.address_space) + " of address space";
+  } else if (o.signal != 0) {
+    o.what = sandbox_outcome::kind::crashed;
+  } else if (r.exit_code != 0) {
+    o.what = sandbox_outcome::kind::exit_status;
+  } else {
+    o.what = sandbox_outcome::kind::ok;
+  }
+  return o;
+}
+
+}  // namespace grader

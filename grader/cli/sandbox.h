@@ -1,0 +1,70 @@
+#pragma once
+
+// Running untrusted code: under bubblewrap when it works (a fresh mount, pid, network, IPC and
+// user namespace; /usr read-only; only the listed folders visible), else with rlimits, a private
+// temporary folder and, when the grader runs as root, a throwaway user id. Both modes apply the
+// same limits and the same seccomp filter on sockets. The mode that ran is recorded in the results.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "process.h"
+
+namespace grader {
+
+enum class sandbox_mode { bubblewrap, rlimits };
+
+struct sandbox_mount {
+  std::filesystem::path host;
+  std::string inside;  // absolute path in the sandbox (bubblewrap mode)
+  bool writable = false;
+};
+
+struct sandbox_request {
+  std::vector<std::string> argv;  // paths in it as returned by sandbox::visible()
+  std::vector<sandbox_mount> mounts;
+  std::string cwd;  // a mount's inside path (or empty: the private temporary folder)
+  process_limits limits;
+  std::vector<std::string> env;  // "NAME=value" on top of the minimal environment
+};
+
+// What happened, classified for the feedback.
+struct sandbox_outcome {
+  enum class kind { ok, exit_status, crashed, timed_out, cpu_limit, memory_limit, output_limit, not_started };
+  kind what = kind::not_started;
+  int exit_code = 0;
+  int signal = 0;
+  std::string out, err;  // captured (capped)
+  bool out_truncated = false, err_truncated = false;
+  double wall_s = 0, cpu_s = 0;
+  std::string detail;  // the limit that was hit, or why it did not start
+
+  bool ok() const { return what == kind::ok; }
+  // One sentence for a student: "ran out of time: killed after 10.0 s (wall clock)".
+  std::string describe() const;
+};
+
+class sandbox {
+ public:
+  // Probes bubblewrap once (a trivial command); $GRADER_SANDBOX=rlimits forces the fallback.
+  static const sandbox& instance();
+  // Why instance() is in rlimits mode (empty when it is not).
+  static std::string fallback_reason();
+  explicit sandbox(sandbox_mode mode);
+
+  sandbox_mode mode() const { return mode_; }
+  std::string mode_name() const { return mode_ == sandbox_mode::bubblewrap ? "bubblewrap" : "rlimits"; }
+  // Where the command sees a mounted path: its inside path under bubblewrap, the host path otherwise.
+  std::string visible(const sandbox_mount& mount) const;
+
+  // Writable mounts are handed over to the user id the command runs as (when the grader is root:
+  // nobody under bubblewrap, a throwaway id in rlimits mode). Read-only mounts and the folders
+  // above them must be readable by that user.
+  sandbox_outcome run(const sandbox_request& request) const;
+
+ private:
+  sandbox_mode mode_;
+};
+
+}  // namespace grader
