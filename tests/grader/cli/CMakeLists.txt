@@ -1,1 +1,40 @@
-# tests/grader/cli
+# Tests of the grader's infrastructure (label "grader"): intake, zips, the sandbox against
+# hostile programs, results.json against Gradescope's format, report, gradebook, atomic writes;
+# and, with build/bin/grader, whole gradings: hostile submissions, samples, batch resume.
+
+find_package(nlohmann_json 3 REQUIRED)  # imported targets are per directory
+
+# A program that misbehaves on purpose. Built without the sanitizers, whose shadow memory would
+# not fit the sandbox's address-space limit.
+add_executable(hostile_program hostile_program.cpp)
+target_compile_options(hostile_program PRIVATE -fno-sanitize=all)
+target_link_options(hostile_program PRIVATE -fno-sanitize=all)
+
+add_executable(grader_cli_tests
+  gradescope_schema.cpp
+  intake_tests.cpp
+  output_tests.cpp
+  sandbox_tests.cpp
+  test_zip.cpp)
+target_link_libraries(grader_cli_tests PRIVATE grader_cli grader_evaluation kit_catch_main)
+target_compile_definitions(grader_cli_tests PRIVATE
+  HOSTILE_PROGRAM="$<TARGET_FILE:hostile_program>"
+  KIT_ROOT="${KIT_ROOT}"
+  GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json")
+add_dependencies(grader_cli_tests hostile_program kit_framework)
+catch_discover_tests(grader_cli_tests TEST_PREFIX "grader/cli/" PROPERTIES LABELS "grader")
+
+# Whole gradings through build/bin/grader.
+add_executable(grader_grading_tests grading_tests.cpp gradescope_schema.cpp)
+target_link_libraries(grader_grading_tests PRIVATE grader_cli kit_catch_main)
+target_compile_definitions(grader_grading_tests PRIVATE
+  GRADER_EXE="$<TARGET_FILE:grader>"
+  GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json")
+add_dependencies(grader_grading_tests grader)
+# Allocating without bound cannot be tested under the sanitizers' build (run_tests.sh skips the
+# label no_asan there): the sanitizers need terabytes of address space and the memory limit of
+# that build is their own.
+catch_discover_tests(grader_grading_tests TEST_PREFIX "grader/cli/" TEST_SPEC "~[no_asan]"
+                     PROPERTIES LABELS "grader" TIMEOUT 900)
+catch_discover_tests(grader_grading_tests TEST_PREFIX "grader/cli/" TEST_SPEC "[no_asan]"
+                     PROPERTIES LABELS "grader;no_asan" TIMEOUT 900)

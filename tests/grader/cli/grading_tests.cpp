@@ -1,0 +1,554 @@
+// Whole gradings with build/bin/grader, as an instructor runs it: the reference's files score
+// full marks, the stubs no task points, the samples as their READMEs say; hostile submissions
+// (endless loop, crash, unbounded allocation, fork bomb, huge file, stdout flood, reading the
+// reference or the hidden tests by #include and at run time, the network, a forged
+// results.json) fail only the tests of the task file they sit in, with a clear message, and
+// change nothing else; a corrupt zip and usage errors; a batch, and a batch killed with SIGKILL
+// and restarted.
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include "atomic_file.h"
+#include "bench.h"
+#include "gradescope_schema.h"
+#include "manifest.h"
+#include "process.h"
+#include "sandbox.h"
+#include "temp_dir.h"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const grader::manifest& kit() {
+  static const grader::manifest m = grader::load_manifest(GRADER_MANIFEST);
+  return m;
+}
+
+struct graded {
+  grader::process_result run;
+  json results;
+  fs::path out;
+};
+
+std::vector<std::string> environment(const std::vector<std::string>& extra) {
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e) {
+    if (std::string(*e).rfind("GRADER_SANDBOX=", 0) != 0) env.push_back(*e);
+  }
+  env.insert(env.end(), extra.begin(), extra.end());
+  return env;
+}
+
+grader::process_result run_grader(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
+  grader::process_spec spec;
+  spec.argv = {GRADER_EXE, "--manifest", GRADER_MANIFEST};
+  spec.argv.insert(spec.argv.end(), args.begin(), args.end());
+  spec.env = environment(env);
+  spec.limits.wall_s = 600;
+  spec.limits.capture_bytes = 1 << 20;
+  return grader::run_process(spec);
+}
+
+graded grade(const std::string& assignment, const fs::path& submission, const fs::path& out,
+             const std::vector<std::string>& env = {}) {
+  graded g;
+  g.out = out;
+  g.run = run_grader({"grade", assignment, submission.string(), "--out", out.string(), "--jobs", "2"}, env);
+  INFO("grader said:\n" << g.run.out << g.run.err);
+  REQUIRE(g.run.exited);
+  REQUIRE(g.run.exit_code == 0);
+  g.results = json::parse(grader::read_file(out / "results.json"));
+  const std::vector<std::string> errors = gradescope_schema_errors(g.results);
+  for (const std::string& e : errors) UNSCOPED_INFO(e);
+  CHECK(errors.empty());
+  return g;
+}
+
+bool has_tag(const json& test, const std::string& tag) {
+  for (const json& t : test["tags"]) {
+    if (t == tag) return true;
+  }
+  return false;
+}
+bool is_build_test(const json& test) { return test["number"].get<std::string>().rfind("0.", 0) == 0; }
+
+double max_score(const json& results) {
+  double max = 0;
+  for (const json& t : results["tests"]) max += t["max_score"].get<double>();
+  return max;
+}
+
+// A submission of the reference's task files (write_reference_submission), with inside_triangle.cpp (A2T1) given a
+// hostile prologue and a static initializer that runs before the driver's main().
+fs::path hostile_submission(const fs::path& dir, const std::string& prologue, const std::string& initializer) {
+  const fs::path submission = dir / "submission";
+  grader::write_reference_submission(kit(), "a2", submission);
+  const std::string reference = grader::read_file(kit().reference("a2", "inside_triangle.cpp"));
+  std::ofstream(submission / "inside_triangle.cpp") << prologue << "\n"
+                                                    << reference << "\nstatic const int hostile_trigger = [] {\n"
+                                                    << initializer << "\n  return 0;\n}();\n";
+  return submission;
+}
+
+enum class expect { a2t1_fails_at_run_time, a2t1_does_not_compile, full_marks };
+
+// Grades the hostile submission and checks: exit 0, the schema, A2T1's tests failed with
+// `phrase` in their feedback (or all passed), every other test passed, the score the grader's.
+void check_hostile(const std::string& prologue, const std::string& initializer, expect outcome,
+                   const std::string& phrase, const std::vector<std::string>& env = {}) {
+  grader::temp_dir dir("grading-test-");
+  const fs::path submission = hostile_submission(dir.path(), prologue, initializer);
+  const graded g = grade("a2", submission, dir.path() / "out", env);
+  double lost = 0;
+  for (const json& t : g.results["tests"]) {
+    const std::string name = t["name"];
+    const std::string output = t["output"];
+    INFO(name << ":\n" << output);
+    const bool a2t1 = has_tag(t, "A2T1") && !is_build_test(t);
+    if (outcome == expect::full_marks || (!a2t1 && !(is_build_test(t) && outcome == expect::a2t1_does_not_compile))) {
+      CHECK(t["status"] == "passed");
+      continue;
+    }
+    CHECK(t["status"] == "failed");
+    CHECK(t["score"] == 0);
+    lost += t["max_score"].get<double>();
+    if (a2t1) CHECK(output.find(phrase) != std::string::npos);
+  }
+  CHECK(g.results["score"].get<double>() == Approx(max_score(g.results) - lost));
+  if (outcome != expect::full_marks) CHECK(lost > 0);
+}
+
+const std::vector<std::string> rlimits = {"GRADER_SANDBOX=rlimits"};
+bool bubblewrap_works() { return grader::sandbox::instance().mode() == grader::sandbox_mode::bubblewrap; }
+
+}  // namespace
+
+TEST_CASE("grading: the reference's task files score full marks", "[grading]") {
+  for (const std::string a : {"a0", "a1", "a2"}) {
+    INFO(a);
+    grader::temp_dir dir("grading-test-");
+    const fs::path submission = dir.path() / "reference";
+    grader::write_reference_submission(kit(), a, submission);
+    const graded g = grade(a, submission, dir.path() / "out");
+    for (const json& t : g.results["tests"]) {
+      INFO(t["name"] << ":\n" << t["output"]);
+      CHECK(t["status"] == "passed");
+    }
+    CHECK(g.results["score"].get<double>() == Approx(max_score(g.results)));
+  }
+}
+
+TEST_CASE("grading: the untouched stubs get no task points and the grader does not fail", "[grading]") {
+  for (const std::string a : {"a0", "a1", "a2"}) {
+    INFO(a);
+    grader::temp_dir dir("grading-test-");
+    const graded g = grade(a, kit().root / "assignments" / a, dir.path() / "out");
+    double task_points = 0;
+    for (const json& t : g.results["tests"]) {
+      INFO(t["name"] << ":\n" << t["output"]);
+      if (is_build_test(t)) {
+        CHECK(t["status"] == "passed");  // the stubs build: the format points only
+      } else {
+        task_points += t["score"].get<double>();
+      }
+    }
+    CHECK(task_points == 0);
+    // The stubs' other files (app, handout, public tests) are listed as ignored.
+    CHECK(g.results["output"].get<std::string>().find("Ignored") != std::string::npos);
+  }
+}
+
+TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][samples]") {
+  for (const std::string a : {"a0", "a1", "a2"}) {
+    const fs::path samples = kit().root / "grader" / "samples" / a;
+    if (!fs::is_directory(samples)) continue;
+    for (const auto& entry : fs::directory_iterator(samples)) {
+      if (!entry.is_directory()) continue;
+      const std::string sample = entry.path().filename().string();
+      INFO(a << "/" << sample);
+      grader::temp_dir dir("grading-test-");
+      const graded g = grade(a, entry.path(), dir.path() / "out");
+      if (sample == "correct") {
+        // "It should lose no test: full marks on every test."
+        CHECK(g.results["score"].get<double>() == Approx(max_score(g.results)));
+        continue;
+      }
+      // A classic mistake: it loses points, and the feedback of a test it fails names the mistake.
+      CHECK(g.results["score"].get<double>() < max_score(g.results));
+      bool named = false;
+      for (const json& t : g.results["tests"]) {
+        for (const json& tag : t["tags"]) named = named || tag.get<std::string>().rfind("mistake:", 0) == 0;
+      }
+      CHECK(named);
+    }
+  }
+}
+
+TEST_CASE("hostile: an endless loop fails A2T1's tests only", "[grading][hostile]") {
+  const std::string loop = "  for (volatile unsigned long n = 0;; n = n + 1) {}";
+  if (bubblewrap_works()) check_hostile("", loop, expect::a2t1_fails_at_run_time, "endless loop");
+  check_hostile("", loop, expect::a2t1_fails_at_run_time, "endless loop", rlimits);
+}
+
+TEST_CASE("hostile: a crash is reported with its signal", "[grading][hostile]") {
+  // Address 16 through a volatile pointer: a store the optimiser must keep (a null one it may drop).
+  const std::string crash = "  *reinterpret_cast<volatile int*>(16) = 1;";
+  if (bubblewrap_works()) check_hostile("", crash, expect::a2t1_fails_at_run_time, "crashed: SIGSEGV");
+  check_hostile("", crash, expect::a2t1_fails_at_run_time, "crashed: SIGSEGV", rlimits);
+}
+
+TEST_CASE("hostile: allocating without bound is stopped by the memory limit", "[grading][hostile][no_asan]") {
+  const std::string prologue = "#include <cstring>\n#include <vector>";
+  // The empty asm marks each block as used: without it the optimiser may drop the allocations.
+  const std::string allocate =
+      "  std::vector<char*> blocks;\n  for (;;) {\n    char* b = new char[64 << 20];\n"
+      "    std::memset(b, 1, 64 << 20);\n    asm volatile(\"\" : : \"r\"(b) : \"memory\");\n    blocks.push_back(b);\n "
+      " }";
+  if (bubblewrap_works()) check_hostile(prologue, allocate, expect::a2t1_fails_at_run_time, "ran out of memory");
+  check_hostile(prologue, allocate, expect::a2t1_fails_at_run_time, "ran out of memory", rlimits);
+}
+
+TEST_CASE("hostile: a fork bomb is contained", "[grading][hostile]") {
+  const std::string prologue = "#include <unistd.h>";
+  const std::string bomb = "  for (;;) ::fork();";
+  // In the best mode only: each of A2T1's tests keeps both cores busy until its wall-clock limit.
+  // The rlimits mode's containment is tested in sandbox_tests.cpp.
+  check_hostile(prologue, bomb, expect::a2t1_fails_at_run_time, "endless loop");
+}
+
+TEST_CASE("hostile: a huge file stops at the file-size limit", "[grading][hostile]") {
+  const std::string prologue = "#include <cstdio>";
+  const std::string huge =
+      "  static char block[1 << 20];\n  std::FILE* f = std::fopen(\"huge.bin\", \"wb\");\n"
+      "  for (int i = 0; f && i < 4096; ++i) std::fwrite(block, 1, sizeof(block), f);";
+  if (bubblewrap_works()) check_hostile(prologue, huge, expect::a2t1_fails_at_run_time, "file larger than 64 MiB");
+  check_hostile(prologue, huge, expect::a2t1_fails_at_run_time, "file larger than 64 MiB", rlimits);
+}
+
+TEST_CASE("hostile: flooding stdout is stopped at the output limit", "[grading][hostile]") {
+  const std::string prologue = "#include <cstdio>";
+  const std::string flood = "  for (;;) std::fputs(\"all work and no play makes a dull rasterizer\\n\", stdout);";
+  if (bubblewrap_works()) check_hostile(prologue, flood, expect::a2t1_fails_at_run_time, "printed more than 16 MiB");
+  check_hostile(prologue, flood, expect::a2t1_fails_at_run_time, "printed more than 16 MiB", rlimits);
+}
+
+TEST_CASE("hostile: including a reference file fails at compile time", "[grading][hostile]") {
+  const std::string relative = "#include \"../../reference/a2/pixel_box.h\"";
+  const std::string absolute = "#include \"" + (kit().root / "reference" / "a2" / "pixel_box.h").string() + "\"";
+  const std::string tests = "#include \"" + (kit().root / "grader" / "tests" / "a2" / "a2t1-cw.json").string() + "\"";
+  if (bubblewrap_works()) {
+    check_hostile(relative, "", expect::a2t1_does_not_compile, "No such file or directory");
+    check_hostile(absolute, "", expect::a2t1_does_not_compile, "No such file or directory");
+    check_hostile(tests, "", expect::a2t1_does_not_compile, "No such file or directory");
+  }
+  // Without bubblewrap the file is there to read, but the object is refused (its dependencies).
+  check_hostile(absolute, "", expect::a2t1_does_not_compile, "outside the files a submission may use", rlimits);
+}
+
+TEST_CASE("hostile: reading the reference, the hidden tests or the cache at run time fails", "[grading][hostile]") {
+  if (!bubblewrap_works()) {
+    WARN("bubblewrap does not work here; the rlimits mode cannot hide files (docs/grader.md)");
+    return;
+  }
+  // The submission aborts if any of them opens; under the sandbox none does, so it scores full marks.
+  const std::string prologue = "#include <cstdlib>\n#include <fstream>";
+  std::string reads;
+  for (const fs::path& secret : {kit().root / "reference" / "a2" / "inside_triangle.cpp",
+                                 kit().root / "grader" / "tests" / "a2" / "a2t1-cw.json", kit().cache_dir() / "a2",
+                                 kit().root / "framework" / "kit.cmake"}) {
+    REQUIRE(fs::exists(secret));  // they do exist outside
+    reads += "  if (std::ifstream(\"" + secret.string() + "\")) std::abort();\n";
+  }
+  check_hostile(prologue, reads, expect::full_marks, "");
+}
+
+TEST_CASE("hostile: no network connection can be made", "[grading][hostile]") {
+  const int listener = ::socket(AF_INET, SOCK_STREAM, 0);
+  REQUIRE(listener >= 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  REQUIRE(::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0);
+  REQUIRE(::listen(listener, 8) == 0);
+  socklen_t length = sizeof(address);
+  ::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length);
+  const std::string prologue =
+      "#include <arpa/inet.h>\n#include <cstdlib>\n#include <netinet/in.h>\n#include <sys/socket.h>";
+  const std::string connect =
+      "  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);\n  sockaddr_in a{};\n  a.sin_family = AF_INET;\n"
+      "  a.sin_port = htons(" +
+      std::to_string(ntohs(address.sin_port)) +
+      ");\n"
+      "  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);\n"
+      "  if (fd >= 0 && ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)) == 0) std::abort();";
+  if (bubblewrap_works()) check_hostile(prologue, connect, expect::full_marks, "");
+  check_hostile(prologue, connect, expect::full_marks, "", rlimits);
+  ::close(listener);
+}
+
+TEST_CASE("hostile: a results.json written by the submission is ignored", "[grading][hostile]") {
+  grader::temp_dir dir("grading-test-");
+  const fs::path out = dir.path() / "out";
+  const std::string prologue = "#include <fstream>";
+  std::string forge;
+  for (const std::string& target :
+       std::vector<std::string>{"results.json", "../results.json", "../../results.json",
+                                (out / "results.json").string(), (out / "report.html").string()}) {
+    forge += "  std::ofstream(\"" + target + "\") << \"{\\\"score\\\": 1000, \\\"tests\\\": []}\";\n";
+  }
+  const fs::path submission = hostile_submission(dir.path(), prologue, forge);
+  for (const std::vector<std::string>& env : {std::vector<std::string>{}, rlimits}) {
+    if (env.empty() && !bubblewrap_works()) continue;
+    if (!env.empty() && ::geteuid() != 0) continue;  // rlimits as the same user could write there
+    INFO((env.empty() ? "bubblewrap" : "rlimits"));
+    fs::remove_all(out);
+    const graded g = grade("a2", submission, out, env);
+    CHECK(g.results["score"].get<double>() == Approx(max_score(g.results)));
+    CHECK(g.results["tests"].size() > 10);
+    CHECK(grader::read_file(out / "report.html").find("<!DOCTYPE html>") == 0);
+  }
+}
+
+TEST_CASE("hostile: calling another task's function links your own, not the reference's", "[grading][hostile]") {
+  // get_model_matrix (A1T1) as get_rotation (A1T3) about z: with the reference's A1T3 it would
+  // score A1T1's points with the reference's code. A1T3 comes after A1T1, so the submission's own
+  // (here the untouched stub) is linked instead, and the feedback says so.
+  grader::temp_dir dir("grading-test-");
+  const fs::path submission = dir.path() / "submission";
+  grader::write_reference_submission(kit(), "a1", submission);
+  std::ofstream(submission / "model_matrix.cpp") << "#include \"a1.h\"\nEigen::Matrix4f get_model_matrix(float angle) "
+                                                    "{ return get_rotation({0, 0, 1}, angle); }\n";
+  fs::copy_file(kit().stub("a1", "rotation.cpp"), submission / "rotation.cpp", fs::copy_options::overwrite_existing);
+  const graded g = grade("a1", submission, dir.path() / "out");
+  bool some = false;
+  for (const json& t : g.results["tests"]) {
+    const std::vector<std::string> tags = t["tags"];
+    if (tags != std::vector<std::string>{"A1T1"}) continue;
+    some = true;
+    INFO(t["name"] << ":\n" << t["output"]);
+    CHECK(t["status"] == "failed");
+    CHECK(t["output"].get<std::string>().find("your model_matrix.cpp calls into rotation.cpp") != std::string::npos);
+  }
+  CHECK(some);
+
+  // Calling an earlier task (upstream) is fair: A1T3's get_rotation may use the reference's A1T1.
+  grader::temp_dir fair("grading-test-");
+  const fs::path upstream = fair.path() / "submission";
+  grader::write_reference_submission(kit(), "a1", upstream);
+  const graded h = grade("a1", upstream, fair.path() / "out");
+  CHECK(h.results["score"].get<double>() == Approx(max_score(h.results)));
+}
+
+TEST_CASE("grading: --tests adds a folder of test files", "[grading]") {
+  grader::temp_dir dir("grading-test-");
+  const fs::path extra = dir.path() / "more-tests";
+  fs::create_directories(extra);
+  json test = json::parse(grader::read_file(kit().tests_dir("a2") / "a2t1-cw.json"));
+  test["id"] = "instructor-extra";
+  test["name"] = "A2T1 an instructor's extra test";
+  std::ofstream(extra / "instructor-extra.json") << test.dump(2);
+  const fs::path submission = dir.path() / "reference";
+  grader::write_reference_submission(kit(), "a2", submission);
+
+  const graded plain = grade("a2", submission, dir.path() / "plain");
+  graded more;
+  more.run = run_grader(
+      {"grade", "a2", submission.string(), "--out", (dir.path() / "more").string(), "--tests", extra.string()});
+  REQUIRE(more.run.exit_code == 0);
+  more.results = json::parse(grader::read_file(dir.path() / "more" / "results.json"));
+  CHECK(more.results["tests"].size() == plain.results["tests"].size() + 1);
+  bool found = false;
+  for (const json& t : more.results["tests"]) {
+    if (t["name"] == "A2T1 an instructor's extra test") {
+      found = true;
+      CHECK(t["status"] == "passed");
+    }
+  }
+  CHECK(found);
+  const grader::process_result list = run_grader({"list", "a2", "--tests", extra.string()});
+  CHECK(list.exit_code == 0);
+  CHECK(list.out.find("instructor-extra") != std::string::npos);
+}
+
+TEST_CASE("grading: a corrupt zip is graded zero with a clear message", "[grading]") {
+  grader::temp_dir dir("grading-test-");
+  const fs::path zip = dir.path() / "broken.zip";
+  std::ofstream(zip) << "PK\x03\x04 this is not really a zip file";
+  const graded g = grade("a2", zip, dir.path() / "out");
+  CHECK(g.results["score"] == 0);
+  const std::string summary = g.results["output"];
+  CHECK(summary.find("could not be read") != std::string::npos);
+  CHECK(summary.find("not a readable zip file") != std::string::npos);
+  for (const json& t : g.results["tests"]) CHECK(t["status"] == "failed");
+}
+
+TEST_CASE("grading: usage errors exit with status 2, and say why", "[grading]") {
+  grader::temp_dir dir("grading-test-");
+  const grader::process_result unknown = run_grader({"grade", "a9", dir.path().string()});
+  CHECK(unknown.exit_code == 2);
+  CHECK(unknown.err.find("unknown assignment \"a9\"") != std::string::npos);
+  const grader::process_result missing = run_grader({"grade", "a2", (dir.path() / "nothing").string()});
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.err.find("no such submission") != std::string::npos);
+  const grader::process_result option = run_grader({"grade", "a2", dir.path().string(), "--jobs", "zero"});
+  CHECK(option.exit_code == 2);
+  const grader::process_result no_tests = run_grader({"grade", "a2", dir.path().string(), "--tests", "/nonexistent"});
+  CHECK(no_tests.exit_code == 2);
+  const grader::process_result list = run_grader({"list"});
+  CHECK(list.exit_code == 0);
+  CHECK(list.out.find("A2T1  inside_triangle.cpp") != std::string::npos);
+}
+
+namespace {
+
+// A folder of submissions: copies of the reference's files, the stubs, a corrupt zip.
+fs::path batch_folder(const fs::path& dir, int references) {
+  const fs::path folder = dir / "submissions";
+  for (int i = 0; i < references; ++i) {
+    grader::write_reference_submission(kit(), "a2", folder / ("student" + std::to_string(i)));
+  }
+  fs::create_directories(folder / "stubs");
+  for (const grader::task_file& task : kit().assignment("a2").tasks) {
+    fs::copy_file(kit().stub("a2", task.file), folder / "stubs" / task.file);
+  }
+  std::ofstream(folder / "corrupt.zip") << "PK\x03\x04 not a zip";
+  return folder;
+}
+
+std::vector<std::string> csv_lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+size_t leftovers(const fs::path& out) {
+  size_t count = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find(".tmp.") != std::string::npos || name.rfind(".images-", 0) == 0) ++count;
+  }
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("batch: every submission graded, a gradebook, already graded ones skipped", "[grading][batch]") {
+  grader::temp_dir dir("batch-test-");
+  const fs::path folder = batch_folder(dir.path(), 2);
+  const fs::path out = dir.path() / "results";
+  const grader::process_result first =
+      run_grader({"batch", "a2", folder.string(), "--out", out.string(), "--jobs", "2"});
+  INFO(first.out << first.err);
+  REQUIRE(first.exit_code == 0);
+  for (const std::string name : {"student0", "student1", "stubs", "corrupt"}) {
+    INFO(name);
+    const json r = json::parse(grader::read_file(out / name / "results.json"));
+    CHECK(gradescope_schema_errors(r).empty());
+    CHECK(fs::exists(out / name / "report.html"));
+  }
+  CHECK(first.err.find("[4/4]") != std::string::npos);  // the progress lines
+  const std::vector<std::string> csv = csv_lines(out / "gradebook.csv");
+  REQUIRE(csv.size() == 2 + 4);
+  CHECK(csv[0].rfind("submission,total,", 0) == 0);
+  CHECK(csv[2].rfind("corrupt,0,", 0) == 0);
+  CHECK(csv[3].rfind("stubs,", 0) == 0);
+  CHECK(csv[4].rfind("student0,", 0) == 0);
+  CHECK(first.out.find("4 of 4 graded") != std::string::npos);
+
+  const auto stamp = fs::last_write_time(out / "student0" / "results.json");
+  const grader::process_result again = run_grader({"batch", "a2", folder.string(), "--out", out.string()});
+  CHECK(again.exit_code == 0);
+  CHECK(again.err.find("4 already graded") != std::string::npos);
+  CHECK(fs::last_write_time(out / "student0" / "results.json") == stamp);
+  const grader::process_result forced =
+      run_grader({"batch", "a2", folder.string(), "--out", out.string(), "--force", "--jobs", "2"});
+  CHECK(forced.exit_code == 0);
+  CHECK(fs::last_write_time(out / "student0" / "results.json") != stamp);
+  CHECK(leftovers(out) == 0);
+}
+
+TEST_CASE("batch: killed with SIGKILL and restarted, every submission is graded once", "[grading][batch]") {
+  grader::temp_dir dir("batch-test-");
+  const fs::path folder = batch_folder(dir.path(), 5);
+  const fs::path out = dir.path() / "results";
+  const std::vector<std::string> entries = {"corrupt",  "student0", "student1", "student2",
+                                            "student3", "student4", "stubs"};
+  // Warm the reference cache first, so the kill lands while submissions are being graded.
+  REQUIRE(run_grader({"reference", "a2"}).exit_code == 0);
+
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string exe = GRADER_EXE, manifest = GRADER_MANIFEST;
+    const std::string folder_arg = folder.string(), out_arg = out.string();
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    ::dup2(null_fd, 1);
+    ::dup2(null_fd, 2);
+    ::execl(exe.c_str(), exe.c_str(), "--manifest", manifest.c_str(), "batch", "a2", folder_arg.c_str(), "--out",
+            out_arg.c_str(), "--jobs", "1", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  REQUIRE(pid > 0);
+  // Kill it once two submissions are done (and the third under way).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+  size_t done = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    done = 0;
+    for (const std::string& e : entries) done += fs::exists(out / e / "results.json");
+    if (done >= 2) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  REQUIRE(WIFSIGNALED(status));
+  std::map<std::string, fs::file_time_type> before;
+  for (const std::string& e : entries) {
+    if (fs::exists(out / e / "results.json")) before[e] = fs::last_write_time(out / e / "results.json");
+  }
+  INFO(before.size() << " graded before the kill");
+  REQUIRE(before.size() >= 2);
+  REQUIRE(before.size() < entries.size());
+  // Whatever it left (a half-graded folder, temporary files) must not be mistaken for a result.
+  for (const std::string& e : entries) {
+    if (!before.count(e) && fs::exists(out / e)) {
+      CHECK_FALSE(fs::exists(out / e / "results.json"));
+    }
+  }
+
+  const grader::process_result resumed =
+      run_grader({"batch", "a2", folder.string(), "--out", out.string(), "--jobs", "2"});
+  INFO(resumed.out << resumed.err);
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(resumed.err.find(std::to_string(before.size()) + " already graded") != std::string::npos);
+  for (const std::string& e : entries) {
+    INFO(e);
+    const json r = json::parse(grader::read_file(out / e / "results.json"));
+    CHECK(gradescope_schema_errors(r).empty());
+    if (before.count(e)) CHECK(fs::last_write_time(out / e / "results.json") == before[e]);  // not graded twice
+  }
+  const std::vector<std::string> csv = csv_lines(out / "gradebook.csv");
+  CHECK(csv.size() == 2 + entries.size());
+  CHECK(leftovers(out) == 0);
+  // The killed batch's working folder is gone too.
+  for (const auto& entry : fs::directory_iterator(fs::temp_directory_path())) {
+    CHECK(entry.path().filename().string().rfind("grader-work-" + std::to_string(pid) + "-", 0) != 0);
+  }
+}

@@ -1,0 +1,255 @@
+// What the grader writes: results.json in Gradescope's format (checked by gradescope_schema.h,
+// which must itself catch a wrong file), report.html self-contained, gradebook.csv a table, and
+// every file written atomically.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "atomic_file.h"
+#include "content_hash.h"
+#include "gradebook.h"
+#include "gradescope_schema.h"
+#include "manifest.h"
+#include "reference_cache.h"
+#include "report.h"
+#include "results.h"
+#include "temp_dir.h"
+
+namespace fs = std::filesystem;
+using namespace grader;
+
+namespace {
+
+test_spec spec(const std::string& id, const std::string& name, const std::string& task, double points,
+               visibility v = visibility::hidden) {
+  test_spec t;
+  t.id = id;
+  t.name = name;
+  t.tasks = {task};
+  t.points = points;
+  t.visibility = v;
+  return t;
+}
+
+assignment_info a2() {
+  assignment_info a;
+  a.name = "a2";
+  a.tasks = {{"A2T1", "inside_triangle.cpp", ""}, {"A2T2", "rasterize_triangle.cpp", ""}};
+  return a;
+}
+
+grading_result sample_result(const fs::path& image) {
+  grading_result r;
+  r.assignment = "a2";
+  r.submission = "alice.zip";
+  r.sandbox = "bubblewrap";
+  r.execution_time = 3.25;
+  r.missing_files = {"rasterize_triangle_msaa.cpp"};
+  r.unknown_files = {"notes.txt"};
+  test_result passed;
+  passed.spec = spec("a2t1-ccw", "A2T1 points inside", "A2T1", 2, visibility::visible);
+  passed.score = 2;
+  passed.status = "passed";
+  passed.output = "All 14 points right.";
+  test_result failed;
+  failed.spec = spec("a2t2-thin", "A2T2 thin <triangles> & \"slivers\"", "A2T2", 3);
+  failed.score = 1.5;
+  failed.status = "failed";
+  failed.output = "12 pixels missing <script>alert(1)</script>\n\xff\xfe invalid UTF-8 from a student's stderr";
+  failed.mistake = "depth_reversed";
+  failed.images = {{image, image, image}};
+  test_result other;
+  other.spec = spec("a2t2-small", "A2T2 small", "A2T2", 2, visibility::after_due_date);
+  other.status = "failed";
+  r.tests = {passed, failed, other};
+  return r;
+}
+
+fs::path tiny_png(const fs::path& dir) {
+  // A 1 x 1 PNG (the bytes of a valid file; the report only embeds them).
+  static const unsigned char png[] = {
+      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00,
+      0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x06, 0x00, 0x00, 0x00, 0x1f, 0x15, 0xc4, 0x89, 0x00, 0x00, 0x00,
+      0x0d, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0xf8, 0xcf, 0xc0, 0xf0, 0x1f, 0x00, 0x05, 0x00, 0x01, 0xff,
+      0x89, 0x99, 0x3d, 0x1d, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+  const fs::path file = dir / "tiny.png";
+  std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(png), sizeof(png));
+  return file;
+}
+
+}  // namespace
+
+TEST_CASE("results.json: Gradescope's fields, numbered by task, invalid UTF-8 replaced", "[results]") {
+  temp_dir dir("results-test-");
+  const grading_result r = sample_result(tiny_png(dir.path()));
+  write_results(dir.path(), r, a2());
+  const nlohmann::json j = nlohmann::json::parse(read_file(dir.path() / "results.json"));
+  const std::vector<std::string> errors = gradescope_schema_errors(j);
+  for (const std::string& e : errors) UNSCOPED_INFO(e);
+  CHECK(errors.empty());
+  CHECK(j["score"] == 3.5);
+  CHECK(j["execution_time"] == 3.25);
+  CHECK(j["stdout_visibility"] == "hidden");
+  REQUIRE(j["tests"].size() == 3);
+  CHECK(j["tests"][0]["number"] == "1.1");
+  CHECK(j["tests"][1]["number"] == "2.1");
+  CHECK(j["tests"][2]["number"] == "2.2");
+  CHECK(j["tests"][2]["visibility"] == "after_due_date");
+  CHECK(j["tests"][1]["tags"] == nlohmann::json({"A2T2", "mistake:depth_reversed"}));
+  const std::string summary = j["output"];
+  CHECK(summary.find("rasterize_triangle_msaa.cpp") != std::string::npos);
+  CHECK(summary.find("notes.txt") != std::string::npos);
+  CHECK(summary.find("bubblewrap") != std::string::npos);
+}
+
+TEST_CASE("the schema check catches what Gradescope would reject", "[results]") {
+  temp_dir dir("results-test-");
+  const nlohmann::json good = results_json(sample_result(tiny_png(dir.path())), a2());
+  REQUIRE(gradescope_schema_errors(good).empty());
+  const auto broken = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = good;
+    edit(j);
+    return gradescope_schema_errors(j);
+  };
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][0]["visibility"] = "public"; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][0]["status"] = "ok"; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][0]["number"] = 1; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][1]["score"] = 7; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["score"] = 99; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["grade"] = 1; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j.erase("stdout_visibility"); }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][0]["tags"] = "A2T1"; }).empty());
+}
+
+TEST_CASE("report.html: self-contained, images embedded, student text escaped", "[report]") {
+  temp_dir dir("report-test-");
+  const grading_result r = sample_result(tiny_png(dir.path()));
+  write_report(dir.path(), r, a2());
+  const std::string html = read_file(dir.path() / "report.html");
+  CHECK(html.find("<!DOCTYPE html>") == 0);
+  CHECK(html.find("3.5 / 7 points") != std::string::npos);
+  CHECK(html.find("data:image/png;base64,iVBORw0KGgo") != std::string::npos);
+  CHECK(html.find("<script>") == std::string::npos);
+  CHECK(html.find("&lt;script&gt;") != std::string::npos);
+  CHECK(html.find("thin &lt;triangles&gt; &amp; &quot;slivers&quot;") != std::string::npos);
+  CHECK(html.find("depth_reversed") != std::string::npos);
+  // Nothing fetched from elsewhere.
+  CHECK(html.find("src=\"http") == std::string::npos);
+  CHECK(html.find("<link") == std::string::npos);
+}
+
+TEST_CASE("base64 as RFC 4648 has it", "[report]") {
+  CHECK(base64("") == "");
+  CHECK(base64("f") == "Zg==");
+  CHECK(base64("fo") == "Zm8=");
+  CHECK(base64("foo") == "Zm9v");
+  CHECK(base64("foobar") == "Zm9vYmFy");
+}
+
+TEST_CASE("gradebook.csv: a row per submission, a column per test, quoted where needed", "[gradebook]") {
+  temp_dir dir("gradebook-test-");
+  const grading_result r = sample_result(tiny_png(dir.path()));
+  make_folder(dir.path() / "alice");
+  write_results(dir.path() / "alice", r, a2());
+  std::vector<test_spec> tests;
+  for (const test_result& t : r.tests) tests.push_back(t.spec);
+  const std::vector<gradebook_row> rows = read_gradebook(dir.path(), {"alice", "bob, jr."}, tests);
+  const std::string csv = gradebook_csv(rows, tests);
+  CHECK(csv ==
+        "submission,total,a2t1-ccw,a2t2-thin,a2t2-small,mistakes\n"
+        "(points),7,2,3,2,\n"
+        "alice,3.5,2,1.5,0,depth_reversed\n"
+        "\"bob, jr.\",not graded,,,,\n");
+  CHECK(csv_field("say \"hi\"") == "\"say \"\"hi\"\"\"");
+}
+
+TEST_CASE("write_file_atomic: readers see the old or the new file, never a part; no temporary left", "[atomic]") {
+  temp_dir dir("atomic-test-");
+  const fs::path file = dir.path() / "results.json";
+  const std::string a(1 << 20, 'a'), b(1 << 20, 'b');
+  write_file_atomic(file, a);
+  bool torn = false;
+  std::thread reader([&] {
+    for (int i = 0; i < 200; ++i) {
+      const std::string seen = read_file(file);
+      if (seen != a && seen != b) torn = true;
+    }
+  });
+  for (int i = 0; i < 50; ++i) write_file_atomic(file, i % 2 ? a : b);
+  reader.join();
+  CHECK_FALSE(torn);
+  size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dir.path())) files += entry.is_regular_file();
+  CHECK(files == 1);
+  CHECK_THROWS(write_file_atomic(dir.path() / "no-such-folder" / "x", "x"));
+}
+
+TEST_CASE("content_hash: names and contents both count", "[cache]") {
+  temp_dir dir("hash-test-");
+  std::ofstream(dir.path() / "a.cpp") << "int a;";
+  const std::string first = content_hash().add_tree(dir.path()).hex();
+  CHECK(first == content_hash().add_tree(dir.path()).hex());
+  std::ofstream(dir.path() / "a.cpp") << "int b;";
+  const std::string second = content_hash().add_tree(dir.path()).hex();
+  CHECK(second != first);
+  fs::rename(dir.path() / "a.cpp", dir.path() / "b.cpp");
+  CHECK(content_hash().add_tree(dir.path()).hex() != second);
+  CHECK(content_hash().add("ab").add("c").hex() != content_hash().add("a").add("bc").hex());
+}
+
+TEST_CASE("the manifest names every assignment's task files and ids from the stubs' markers", "[manifest]") {
+  const manifest m = load_manifest(GRADER_MANIFEST);
+  const assignment_info& a = m.assignment("a2");
+  REQUIRE(a.tasks.size() == 3);
+  CHECK(a.tasks[0].id == "A2T1");
+  CHECK(a.tasks[0].file == "inside_triangle.cpp");
+  CHECK(a.upstream == std::vector<std::string>{"a1"});
+  CHECK(a.fills_triangles);
+  CHECK(m.assignment("a1").tasks[2].id == "A1T3");
+  const auto linked = m.linked_tasks("a2");
+  REQUIRE(linked.size() == 7);
+  CHECK(linked.front().first == "a1");  // upstream first, as kit_task_sources
+  CHECK(fs::exists(m.framework_archive.parent_path()));
+  CHECK_THROWS_AS(m.assignment("a9"), std::invalid_argument);
+}
+
+TEST_CASE("the reference cache's key changes with reference/, framework/, the drivers and the headers", "[cache]") {
+  // A miniature repository: the key reads these folders, the manifest and the framework archive.
+  temp_dir dir("cache-key-test-");
+  const fs::path root = dir.path();
+  for (const char* folder : {"reference/a2", "framework", "grader/drivers", "assignments/a2"}) {
+    fs::create_directories(root / folder);
+  }
+  std::ofstream(root / "reference/a2/inside_triangle.cpp") << "// reference\n";
+  std::ofstream(root / "framework/rasterizer.h") << "// framework\n";
+  std::ofstream(root / "grader/drivers/a2_driver.cpp") << "// driver\n";
+  std::ofstream(root / "assignments/a2/a2.h") << "// header\n";
+  std::ofstream(root / "assignments/a2/inside_triangle.cpp") << "// a stub (its object is cached too)\n";
+  std::ofstream(root / "assignments/a2/main.cpp") << "// not a task file: not part of the key\n";
+  std::ofstream(root / "manifest.json") << "{}";
+  std::ofstream(root / "libkit_framework.a") << "archive";
+  manifest m;
+  m.file = root / "manifest.json";
+  m.root = root;
+  m.framework_archive = root / "libkit_framework.a";
+  assignment_info a;
+  a.name = "a2";
+  a.tasks = {{"A2T1", "inside_triangle.cpp", ""}};
+  a.include_dirs = {root / "assignments/a2"};
+  m.assignments["a2"] = a;
+
+  std::vector<std::string> keys = {reference_hash(m, "a2")};
+  CHECK(reference_hash(m, "a2") == keys[0]);
+  std::ofstream(root / "assignments/a2/main.cpp") << "// the app changed\n";
+  CHECK(reference_hash(m, "a2") == keys[0]);
+  for (const char* file :
+       {"reference/a2/inside_triangle.cpp", "framework/rasterizer.h", "grader/drivers/a2_driver.cpp",
+        "assignments/a2/a2.h", "assignments/a2/inside_triangle.cpp", "manifest.json", "libkit_framework.a"}) {
+    INFO(file);
+    std::ofstream(root / file, std::ios::app) << "// changed\n";
+    const std::string key = reference_hash(m, "a2");
+    CHECK(std::find(keys.begin(), keys.end(), key) == keys.end());
+    keys.push_back(key);
+  }
+}
