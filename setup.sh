@@ -31,11 +31,12 @@ begin() {
 
 # The compiler and build tools, the libraries the kit is built on, and what the tests use (a real
 # window under Xvfb driven by xdotool, screenshots and image comparison with ImageMagick, xwininfo
-# from x11-utils, and bubblewrap for the grader's sandbox).
+# from x11-utils, bubblewrap for the grader's sandbox, unzip for .zip submissions and zip for their
+# tests).
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libopencv-dev catch2 libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
-  xvfb xauth xdotool imagemagick x11-utils bubblewrap
+  xvfb xauth xdotool imagemagick x11-utils bubblewrap unzip zip
 )
 
 begin "checking the Debian packages"
