@@ -16,6 +16,7 @@ add_library(grader_cli STATIC
   gradebook.cpp
   intake.cpp
   job_pool.cpp
+  landlock.cpp
   manifest.cpp
   process.cpp
   reference_cache.cpp

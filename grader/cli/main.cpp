@@ -163,9 +163,11 @@ int main(int argc, char** argv) {
     kit.assignment(assignment);  // a usage error when unknown
     const sandbox& box = sandbox::instance();
     if (box.mode() == sandbox_mode::rlimits) {
-      std::cerr << "grader: sandbox in rlimits mode: " << sandbox::fallback_reason()
-                << ". Student code runs with resource limits and a private temporary folder, but can see the "
-                   "file system (docs/grader.md).\n";
+      std::cerr << "grader: sandbox in " << box.mode_name() << " mode: " << sandbox::fallback_reason() << ". "
+                << (box.landlock() ? "Landlock limits what student code can reach; the resource limits hold."
+                                   : "Student code runs with resource limits and a private temporary folder, but "
+                                     "can read what the grader's user can (no Landlock on this kernel).")
+                << "\n";
     }
     if (*grade) {
       if (!fs::exists(submission)) throw std::invalid_argument("no such submission: " + submission);

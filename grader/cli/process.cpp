@@ -18,6 +18,7 @@
 #include <cstring>
 #include <optional>
 
+#include "landlock.h"
 #include "seccomp_filter.h"
 
 namespace grader {
@@ -77,6 +78,12 @@ void set_limit(int resource, rlim_t soft, rlim_t hard) {
   } else if (!spec.cwd.empty() && ::chdir(spec.cwd.c_str()) != 0) {
     failed_errno = errno;
     failed_step = "chdir";
+  } else if ((spec.landlock || !filter.empty()) && ::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0) {
+    failed_errno = errno;
+    failed_step = "no_new_privs";
+  } else if (spec.landlock && !spec.landlock->apply()) {
+    failed_errno = errno;
+    failed_step = "landlock";
   } else if (!install_filter(filter)) {
     failed_errno = errno;
     failed_step = "seccomp";

@@ -10,6 +10,8 @@
 
 namespace grader {
 
+class landlock_ruleset;
+
 struct process_limits {
   double wall_s = 0;                                      // 0: none. On expiry the whole process group is killed.
   double cpu_s = 0;                                       // RLIMIT_CPU (rounded up to whole seconds); 0: none
@@ -27,6 +29,7 @@ struct process_spec {
   process_limits limits;
   int uid = -1, gid = -1;  // switch to these (needs root); -1: keep
   enum class network { allowed, unix_and_netlink, none } sockets = network::allowed;  // seccomp filter on socket()
+  const landlock_ruleset* landlock = nullptr;  // applied in the child when set (the start fails if refused)
 };
 
 struct process_result {

@@ -71,15 +71,9 @@ nlohmann::json describe(const reference_build& b) {
   for (const fs::path& object : b.common_objects) common.push_back(object.string());
   nlohmann::json stubs = nlohmann::json::object();
   for (const auto& [file, object] : b.stub_objects) stubs[file] = object.string();
-  return {{"format", cache_format},
-          {"assignment", b.assignment},
-          {"hash", b.hash},
-          {"tasks", tasks},
-          {"symbols", b.task_symbols},
-          {"stubs", stubs},
-          {"common", common},
-          {"driver", b.driver.string()},
-          {"include_subdirs", b.headers.include_subdirs},
+  return {{"format", cache_format}, {"assignment", b.assignment},  {"hash", b.hash},
+          {"tasks", tasks},         {"symbols", b.task_symbols},   {"stubs", stubs},
+          {"common", common},       {"driver", b.driver.string()}, {"include_subdirs", b.headers.include_subdirs},
           {"pch", b.headers.pch}};
 }
 

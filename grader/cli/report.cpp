@@ -136,6 +136,12 @@ std::string report_html(const grading_result& result, const assignment_info& ass
     const test_result& t = result.tests[i];
     html << "<h2 id=\"test-" << i << "\">" << numbers[i] << " " << html_escape(t.spec.name)
          << " <span class=" << t.status << ">" << points(t.score) << " / " << points(t.spec.points) << "</span></h2>\n";
+    if (t.spec.visibility == visibility::hidden) {
+      // As on Gradescope, a hidden test shows nothing of its input or feedback to students; the
+      // instructor finds it in results.json.
+      html << "<p class=missing>A hidden test: its feedback is in results.json, for instructors.</p>\n";
+      continue;
+    }
     if (t.mistake)
       html << "<p class=mistake>Classic mistake recognised: <b>" << html_escape(*t.mistake) << "</b></p>\n";
     if (!t.output.empty()) html << "<pre>" << html_escape(t.output) << "</pre>\n";

@@ -2,7 +2,8 @@
 
 // report.html: one self-contained page (styles inline, images embedded as data: URIs) that a
 // student can open anywhere: the total, what was graded, the build messages, and per test the
-// score, the feedback and the image triple yours / expected / difference.
+// score, the feedback and the image triple yours / expected / difference. Hidden tests show their
+// name and score only (their feedback would show their input).
 
 #include <filesystem>
 #include <string>

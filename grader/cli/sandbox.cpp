@@ -9,8 +9,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
+
+#include "landlock.h"
 
 namespace grader {
 namespace fs = std::filesystem;
@@ -118,6 +121,13 @@ void chown_tree(const fs::path& root, int uid) {
 
 bool contains(const std::string& text, const char* what) { return text.find(what) != std::string::npos; }
 
+// $GRADER_SANDBOX=rlimits-no-landlock: the bare rlimits mode (to test it, or on a kernel whose
+// Landlock misbehaves).
+bool landlock_disabled() {
+  const char* forced = std::getenv("GRADER_SANDBOX");
+  return forced && std::string(forced) == "rlimits-no-landlock";
+}
+
 std::string& probe_note() {
   static std::string note;
   return note;
@@ -125,7 +135,7 @@ std::string& probe_note() {
 
 sandbox_mode probe() {
   if (const char* forced = std::getenv("GRADER_SANDBOX")) {
-    if (std::string(forced) == "rlimits") {
+    if (std::string(forced) == "rlimits" || std::string(forced) == "rlimits-no-landlock") {
       probe_note() = "the rlimits mode was asked for ($GRADER_SANDBOX=rlimits)";
       return sandbox_mode::rlimits;
     }
@@ -177,11 +187,17 @@ std::string sandbox_outcome::describe() const {
 }
 
 const sandbox& sandbox::instance() {
-  static const sandbox probed(probe());
+  static const sandbox probed(probe(), !landlock_disabled());
   return probed;
 }
 
-sandbox::sandbox(sandbox_mode mode) : mode_(mode) {}
+sandbox::sandbox(sandbox_mode mode, bool use_landlock)
+    : mode_(mode), landlock_(mode == sandbox_mode::rlimits && use_landlock && landlock_ruleset::abi() > 0) {}
+
+std::string sandbox::mode_name() const {
+  if (mode_ == sandbox_mode::bubblewrap) return "bubblewrap";
+  return landlock_ ? "rlimits+landlock" : "rlimits";
+}
 
 std::string sandbox::fallback_reason() {
   instance();
@@ -197,6 +213,7 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
   spec.limits = request.limits;
   int run_uid = -1;
   fs::path private_tmp;
+  std::unique_ptr<landlock_ruleset> ruleset;
   if (mode_ == sandbox_mode::bubblewrap) {
     spec.argv = bubblewrap_prefix(request.mounts, request.cwd, request.env);
     if (request.limits.processes > 0 && ::access(prlimit_path, X_OK) == 0) {
@@ -223,6 +240,20 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
     spec.cwd = private_tmp.string();
     for (const sandbox_mount& m : request.mounts) {
       if (!request.cwd.empty() && m.inside == request.cwd) spec.cwd = m.host.string();
+    }
+    if (landlock_) {
+      // What the command may reach: the system's programs and libraries, its own folders, and
+      // the few files of /dev and /etc that programs open.
+      std::vector<landlock_rule> rules = {
+          {"/usr"},      {"/etc/ld.so.cache"}, {"/proc"},       {"/dev/null", true},
+          {"/dev/zero"}, {"/dev/urandom"},     {"/dev/random"}, {private_tmp.string(), true}};
+      for (const char* top : {"/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"}) {
+        std::error_code error;
+        if (fs::is_directory(fs::symlink_status(top, error))) rules.push_back({top});  // not a link into /usr
+      }
+      for (const sandbox_mount& m : request.mounts) rules.push_back({m.host.string(), m.writable});
+      ruleset = std::make_unique<landlock_ruleset>(rules);
+      spec.landlock = ruleset.get();
     }
   }
   if (run_uid >= 0) {

@@ -2,7 +2,8 @@
 
 // Running untrusted code: under bubblewrap when it works (a fresh mount, pid, network, IPC and
 // user namespace; /usr read-only; only the listed folders visible), else with rlimits, a private
-// temporary folder and, when the grader runs as root, a throwaway user id. Both modes apply the
+// temporary folder, Landlock when the kernel has it (only /usr, the listed folders and a few
+// files reachable) and, when the grader runs as root, a throwaway user id. Both modes apply the
 // same limits and the same seccomp filter on sockets. The mode that ran is recorded in the results.
 
 #include <filesystem>
@@ -51,10 +52,14 @@ class sandbox {
   static const sandbox& instance();
   // Why instance() is in rlimits mode (empty when it is not).
   static std::string fallback_reason();
-  explicit sandbox(sandbox_mode mode);
+  // rlimits mode: with Landlock's file-system isolation when the kernel offers it and
+  // use_landlock is set.
+  explicit sandbox(sandbox_mode mode, bool use_landlock = true);
 
   sandbox_mode mode() const { return mode_; }
-  std::string mode_name() const { return mode_ == sandbox_mode::bubblewrap ? "bubblewrap" : "rlimits"; }
+  bool landlock() const { return landlock_; }
+  // "bubblewrap", "rlimits+landlock" or "rlimits"
+  std::string mode_name() const;
   // Where the command sees a mounted path: its inside path under bubblewrap, the host path otherwise.
   std::string visible(const sandbox_mount& mount) const;
 
@@ -65,6 +70,7 @@ class sandbox {
 
  private:
   sandbox_mode mode_;
+  bool landlock_ = false;
 };
 
 }  // namespace grader

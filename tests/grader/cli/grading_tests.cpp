@@ -23,6 +23,7 @@
 #include "atomic_file.h"
 #include "bench.h"
 #include "gradescope_schema.h"
+#include "landlock.h"
 #include "manifest.h"
 #include "process.h"
 #include "sandbox.h"
@@ -134,8 +135,11 @@ void check_hostile(const std::string& prologue, const std::string& initializer, 
   if (outcome != expect::full_marks) CHECK(lost > 0);
 }
 
+// The fallback mode (with Landlock when the kernel has it), and the bare rlimits mode.
 const std::vector<std::string> rlimits = {"GRADER_SANDBOX=rlimits"};
+const std::vector<std::string> bare_rlimits = {"GRADER_SANDBOX=rlimits-no-landlock"};
 bool bubblewrap_works() { return grader::sandbox::instance().mode() == grader::sandbox_mode::bubblewrap; }
+bool landlock_works() { return grader::landlock_ruleset::abi() > 0; }
 
 }  // namespace
 
@@ -257,13 +261,15 @@ TEST_CASE("hostile: including a reference file fails at compile time", "[grading
     check_hostile(absolute, "", expect::a2t1_does_not_compile, "No such file or directory");
     check_hostile(tests, "", expect::a2t1_does_not_compile, "No such file or directory");
   }
-  // Without bubblewrap the file is there to read, but the object is refused (its dependencies).
-  check_hostile(absolute, "", expect::a2t1_does_not_compile, "outside the files a submission may use", rlimits);
+  // With Landlock the compiler may not open it; without, it can, but the object is refused (its
+  // dependencies are checked).
+  if (landlock_works()) check_hostile(absolute, "", expect::a2t1_does_not_compile, "Permission denied", rlimits);
+  check_hostile(absolute, "", expect::a2t1_does_not_compile, "outside the files a submission may use", bare_rlimits);
 }
 
 TEST_CASE("hostile: reading the reference, the hidden tests or the cache at run time fails", "[grading][hostile]") {
-  if (!bubblewrap_works()) {
-    WARN("bubblewrap does not work here; the rlimits mode cannot hide files (docs/grader.md)");
+  if (!bubblewrap_works() && !landlock_works()) {
+    WARN("neither bubblewrap nor Landlock works here; the bare rlimits mode cannot hide files");
     return;
   }
   // The submission aborts if any of them opens; under the sandbox none does, so it scores full marks.
@@ -275,7 +281,8 @@ TEST_CASE("hostile: reading the reference, the hidden tests or the cache at run 
     REQUIRE(fs::exists(secret));  // they do exist outside
     reads += "  if (std::ifstream(\"" + secret.string() + "\")) std::abort();\n";
   }
-  check_hostile(prologue, reads, expect::full_marks, "");
+  if (bubblewrap_works()) check_hostile(prologue, reads, expect::full_marks, "");
+  if (landlock_works()) check_hostile(prologue, reads, expect::full_marks, "", rlimits);
 }
 
 TEST_CASE("hostile: no network connection can be made", "[grading][hostile]") {
@@ -315,7 +322,7 @@ TEST_CASE("hostile: a results.json written by the submission is ignored", "[grad
   const fs::path submission = hostile_submission(dir.path(), prologue, forge);
   for (const std::vector<std::string>& env : {std::vector<std::string>{}, rlimits}) {
     if (env.empty() && !bubblewrap_works()) continue;
-    if (!env.empty() && ::geteuid() != 0) continue;  // rlimits as the same user could write there
+    if (!env.empty() && ::geteuid() != 0 && !landlock_works()) continue;  // the same user could write there
     INFO((env.empty() ? "bubblewrap" : "rlimits"));
     fs::remove_all(out);
     const graded g = grade("a2", submission, out, env);

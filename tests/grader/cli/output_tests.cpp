@@ -53,15 +53,16 @@ grading_result sample_result(const fs::path& image) {
   passed.status = "passed";
   passed.output = "All 14 points right.";
   test_result failed;
-  failed.spec = spec("a2t2-thin", "A2T2 thin <triangles> & \"slivers\"", "A2T2", 3);
+  failed.spec = spec("a2t2-thin", "A2T2 thin <triangles> & \"slivers\"", "A2T2", 3, visibility::after_published);
   failed.score = 1.5;
   failed.status = "failed";
   failed.output = "12 pixels missing <script>alert(1)</script>\n\xff\xfe invalid UTF-8 from a student's stderr";
   failed.mistake = "depth_reversed";
   failed.images = {{image, image, image}};
   test_result other;
-  other.spec = spec("a2t2-small", "A2T2 small", "A2T2", 2, visibility::after_due_date);
+  other.spec = spec("a2t2-small", "A2T2 small", "A2T2", 2, visibility::hidden);
   other.status = "failed";
+  other.output = "the hidden input: a triangle at (3.25, 7.5)";
   r.tests = {passed, failed, other};
   return r;
 }
@@ -95,7 +96,9 @@ TEST_CASE("results.json: Gradescope's fields, numbered by task, invalid UTF-8 re
   CHECK(j["tests"][0]["number"] == "1.1");
   CHECK(j["tests"][1]["number"] == "2.1");
   CHECK(j["tests"][2]["number"] == "2.2");
-  CHECK(j["tests"][2]["visibility"] == "after_due_date");
+  CHECK(j["tests"][1]["visibility"] == "after_published");
+  CHECK(j["tests"][2]["visibility"] == "hidden");
+  CHECK(j["tests"][2]["output"] == "the hidden input: a triangle at (3.25, 7.5)");  // instructors see it
   CHECK(j["tests"][1]["tags"] == nlohmann::json({"A2T2", "mistake:depth_reversed"}));
   const std::string summary = j["output"];
   CHECK(summary.find("rasterize_triangle_msaa.cpp") != std::string::npos);
@@ -134,6 +137,9 @@ TEST_CASE("report.html: self-contained, images embedded, student text escaped", 
   CHECK(html.find("&lt;script&gt;") != std::string::npos);
   CHECK(html.find("thin &lt;triangles&gt; &amp; &quot;slivers&quot;") != std::string::npos);
   CHECK(html.find("depth_reversed") != std::string::npos);
+  // A hidden test: its name and score, not its feedback.
+  CHECK(html.find("A2T2 small") != std::string::npos);
+  CHECK(html.find("the hidden input") == std::string::npos);
   // Nothing fetched from elsewhere.
   CHECK(html.find("src=\"http") == std::string::npos);
   CHECK(html.find("<link") == std::string::npos);

@@ -13,6 +13,7 @@
 #include <random>
 #include <thread>
 
+#include "landlock.h"
 #include "process.h"
 #include "sandbox.h"
 #include "temp_dir.h"
@@ -30,14 +31,23 @@ std::string unique_token() {
   return "token" + std::to_string(::getpid()) + "x" + std::to_string(device());
 }
 
-// The modes to test: rlimits always, bubblewrap when the probe found it working.
-std::vector<sandbox_mode> modes() {
-  std::vector<sandbox_mode> m = {sandbox_mode::rlimits};
-  if (sandbox::instance().mode() == sandbox_mode::bubblewrap) m.push_back(sandbox_mode::bubblewrap);
+// The modes to test: bare rlimits always, rlimits with Landlock when the kernel has it, bubblewrap
+// when the probe found it working.
+std::vector<sandbox> modes() {
+  std::vector<sandbox> m = {sandbox(sandbox_mode::rlimits, false)};
+  if (grader::landlock_ruleset::abi() > 0) m.emplace_back(sandbox_mode::rlimits, true);
+  if (sandbox::instance().mode() == sandbox_mode::bubblewrap) m.emplace_back(sandbox_mode::bubblewrap);
   return m;
 }
 
-const char* name(sandbox_mode mode) { return mode == sandbox_mode::bubblewrap ? "bubblewrap" : "rlimits"; }
+// The modes that hide files: bubblewrap, rlimits with Landlock.
+std::vector<sandbox> isolating_modes() {
+  std::vector<sandbox> m;
+  for (const sandbox& box : modes()) {
+    if (box.mode() == sandbox_mode::bubblewrap || box.landlock()) m.push_back(box);
+  }
+  return m;
+}
 
 // Processes whose command line holds `token` (leftovers of a run).
 int processes_with(const std::string& token) {
@@ -80,14 +90,14 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 }  // namespace
 
 TEST_CASE("sandbox: a program that loops forever is stopped by the CPU or wall-clock limit", "[sandbox]") {
-  for (sandbox_mode mode : modes()) {
-    INFO("mode " << name(mode));
+  for (const sandbox& box : modes()) {
+    INFO("mode " << box.mode_name());
     run_setup setup;
     grader::process_limits limits;
     limits.cpu_s = 1;
     limits.wall_s = 3;
     const std::string token = unique_token();
-    const sandbox_outcome o = run_hostile(sandbox(mode), setup, {"loop", token}, limits);
+    const sandbox_outcome o = run_hostile(box, setup, {"loop", token}, limits);
     INFO(o.describe());
     CHECK((o.what == kind::cpu_limit || o.what == kind::timed_out));
     CHECK(contains(o.describe(), "endless loop"));
@@ -97,25 +107,25 @@ TEST_CASE("sandbox: a program that loops forever is stopped by the CPU or wall-c
 }
 
 TEST_CASE("sandbox: a crash is reported with the signal's name", "[sandbox]") {
-  for (sandbox_mode mode : modes()) {
-    INFO("mode " << name(mode));
+  for (const sandbox& box : modes()) {
+    INFO("mode " << box.mode_name());
     run_setup setup;
-    const sandbox_outcome segv = run_hostile(sandbox(mode), setup, {"crash"});
+    const sandbox_outcome segv = run_hostile(box, setup, {"crash"});
     CHECK(segv.what == kind::crashed);
     CHECK(contains(segv.describe(), "SIGSEGV"));
-    const sandbox_outcome abrt = run_hostile(sandbox(mode), setup, {"abort"});
+    const sandbox_outcome abrt = run_hostile(box, setup, {"abort"});
     CHECK(abrt.what == kind::crashed);
     CHECK(contains(abrt.describe(), "SIGABRT"));
   }
 }
 
 TEST_CASE("sandbox: allocating without bound hits the memory limit", "[sandbox]") {
-  for (sandbox_mode mode : modes()) {
-    INFO("mode " << name(mode));
+  for (const sandbox& box : modes()) {
+    INFO("mode " << box.mode_name());
     run_setup setup;
     grader::process_limits limits;
     limits.address_space = 512ull << 20;
-    const sandbox_outcome o = run_hostile(sandbox(mode), setup, {"allocate"}, limits);
+    const sandbox_outcome o = run_hostile(box, setup, {"allocate"}, limits);
     INFO(o.describe() << "\n" << o.err);
     CHECK(o.what == kind::memory_limit);
     CHECK(contains(o.describe(), "ran out of memory"));
@@ -124,8 +134,8 @@ TEST_CASE("sandbox: allocating without bound hits the memory limit", "[sandbox]"
 }
 
 TEST_CASE("sandbox: a fork bomb is contained and leaves no process behind", "[sandbox]") {
-  for (sandbox_mode mode : modes()) {
-    INFO("mode " << name(mode));
+  for (const sandbox& box : modes()) {
+    INFO("mode " << box.mode_name());
     run_setup setup;
     grader::process_limits limits;
     limits.cpu_s = 2;
@@ -133,7 +143,7 @@ TEST_CASE("sandbox: a fork bomb is contained and leaves no process behind", "[sa
     limits.processes = 16;
     const std::string token = unique_token();
     const auto start = std::chrono::steady_clock::now();
-    const sandbox_outcome o = run_hostile(sandbox(mode), setup, {"fork", token}, limits);
+    const sandbox_outcome o = run_hostile(box, setup, {"fork", token}, limits);
     INFO(o.describe());
     CHECK(!o.ok());
     CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 5);
@@ -143,10 +153,10 @@ TEST_CASE("sandbox: a fork bomb is contained and leaves no process behind", "[sa
 }
 
 TEST_CASE("sandbox: a huge file stops at the file-size limit", "[sandbox]") {
-  for (sandbox_mode mode : modes()) {
-    INFO("mode " << name(mode));
+  for (const sandbox& box : modes()) {
+    INFO("mode " << box.mode_name());
     run_setup setup;
-    const sandbox_outcome o = run_hostile(sandbox(mode), setup, {"huge-file"});
+    const sandbox_outcome o = run_hostile(box, setup, {"huge-file"});
     CHECK(o.what == kind::output_limit);
     CHECK(contains(o.describe(), "file larger than 16 MiB"));
     CHECK(fs::file_size(setup.out / "huge.bin") <= (16u << 20));
@@ -154,13 +164,13 @@ TEST_CASE("sandbox: a huge file stops at the file-size limit", "[sandbox]") {
 }
 
 TEST_CASE("sandbox: flooding stdout is cut at the capture cap and stopped", "[sandbox]") {
-  for (sandbox_mode mode : modes()) {
-    INFO("mode " << name(mode));
+  for (const sandbox& box : modes()) {
+    INFO("mode " << box.mode_name());
     run_setup setup;
     grader::process_limits limits;
     limits.capture_bytes = 4096;
     limits.output_kill_bytes = 4u << 20;
-    const sandbox_outcome o = run_hostile(sandbox(mode), setup, {"flood"}, limits);
+    const sandbox_outcome o = run_hostile(box, setup, {"flood"}, limits);
     CHECK(o.what == kind::output_limit);
     CHECK(contains(o.describe(), "printed more than 4 MiB"));
     CHECK(o.out.size() == 4096);
@@ -169,21 +179,21 @@ TEST_CASE("sandbox: flooding stdout is cut at the capture cap and stopped", "[sa
 }
 
 TEST_CASE("sandbox: a non-zero exit status is reported as such", "[sandbox]") {
-  for (sandbox_mode mode : modes()) {
-    INFO("mode " << name(mode));
+  for (const sandbox& box : modes()) {
+    INFO("mode " << box.mode_name());
     run_setup setup;
-    const sandbox_outcome o = run_hostile(sandbox(mode), setup, {"exit", "3"});
+    const sandbox_outcome o = run_hostile(box, setup, {"exit", "3"});
     CHECK(o.what == kind::exit_status);
     CHECK(contains(o.describe(), "exited with status 3"));
-    const sandbox_outcome ok = run_hostile(sandbox(mode), setup, {"output", "out.txt"});
+    const sandbox_outcome ok = run_hostile(box, setup, {"output", "out.txt"});
     CHECK(ok.ok());
     CHECK(fs::exists(setup.out / "out.txt"));
   }
 }
 
-TEST_CASE("sandbox: under bubblewrap the repository, hidden tests and other folders are invisible", "[sandbox]") {
-  if (sandbox::instance().mode() != sandbox_mode::bubblewrap) {
-    WARN("bubblewrap does not work here: the rlimits mode does not hide files (docs/grader.md)");
+TEST_CASE("sandbox: the repository, the hidden tests and other folders are out of reach", "[sandbox]") {
+  if (isolating_modes().empty()) {
+    WARN("neither bubblewrap nor Landlock works here: the bare rlimits mode does not hide files");
     return;
   }
   const std::vector<fs::path> secrets = {fs::path(KIT_ROOT) / "reference" / "a2" / "inside_triangle.cpp",
@@ -198,9 +208,12 @@ TEST_CASE("sandbox: under bubblewrap the repository, hidden tests and other fold
     REQUIRE(outside.exited);
     CHECK(outside.exit_code == 1);
     // ... inside, the open fails.
-    run_setup setup;
-    const sandbox_outcome inside = run_hostile(sandbox(sandbox_mode::bubblewrap), setup, {"read", secret.string()});
-    CHECK(inside.what == kind::ok);
+    for (const sandbox& box : isolating_modes()) {
+      INFO("mode " << box.mode_name());
+      run_setup setup;
+      const sandbox_outcome inside = run_hostile(box, setup, {"read", secret.string()});
+      CHECK(inside.what == kind::ok);
+    }
   }
 }
 
@@ -221,34 +234,35 @@ TEST_CASE("sandbox: no network connection can be made", "[sandbox]") {
   direct.argv = {HOSTILE_PROGRAM, "connect", port};
   const grader::process_result outside = grader::run_process(direct);
   CHECK(outside.exit_code == 1);  // it does connect when not sandboxed
-  for (sandbox_mode mode : modes()) {
-    INFO("mode " << name(mode));
+  for (const sandbox& box : modes()) {
+    INFO("mode " << box.mode_name());
     run_setup setup;
-    const sandbox_outcome inside = run_hostile(sandbox(mode), setup, {"connect", port});
+    const sandbox_outcome inside = run_hostile(box, setup, {"connect", port});
     CHECK(inside.what == kind::ok);  // status 0: no connection
   }
   ::close(listener);
 }
 
 TEST_CASE("sandbox: a program cannot write outside its output folder", "[sandbox]") {
-  for (sandbox_mode mode : modes()) {
-    if (mode == sandbox_mode::rlimits && ::geteuid() != 0) continue;  // same user: nothing to stop it
-    INFO("mode " << name(mode));
+  for (const sandbox& box : modes()) {
+    // As the same user without Landlock, nothing stops it.
+    if (box.mode() == sandbox_mode::rlimits && !box.landlock() && ::geteuid() != 0) continue;
+    INFO("mode " << box.mode_name());
     run_setup setup;
     const fs::path target = setup.dir.path() / "results.json";
-    const sandbox_outcome o = run_hostile(sandbox(mode), setup, {"write", target.string()});
+    const sandbox_outcome o = run_hostile(box, setup, {"write", target.string()});
     CHECK(o.what == kind::exit_status);
     CHECK(!fs::exists(target));
   }
 }
 
 TEST_CASE("sandbox: a process left running in its own session is killed", "[sandbox]") {
-  for (sandbox_mode mode : modes()) {
-    if (mode == sandbox_mode::rlimits && ::geteuid() != 0) continue;  // needs the throwaway user id
-    INFO("mode " << name(mode));
+  for (const sandbox& box : modes()) {
+    if (box.mode() == sandbox_mode::rlimits && ::geteuid() != 0) continue;  // needs the throwaway user id
+    INFO("mode " << box.mode_name());
     run_setup setup;
     const std::string token = unique_token();
-    const sandbox_outcome o = run_hostile(sandbox(mode), setup, {"linger", "30", token});
+    const sandbox_outcome o = run_hostile(box, setup, {"linger", "30", token});
     CHECK(o.ok());
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
     CHECK(processes_with(token) == 0);
