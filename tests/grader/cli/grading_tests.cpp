@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "atomic_file.h"
@@ -178,28 +179,97 @@ TEST_CASE("grading: the untouched stubs get no task points and the grader does n
   }
 }
 
+namespace {
+
+// What a sample's README promises, read from its sentence "It should lose ...": the ids of the
+// tests it loses (`a2t2-depth-*`, and `-overlap` for the test of the same family ending so) up to
+// "keep", and the mistake the feedback names ("naming `depth_reversed`").
+struct promise {
+  bool loses_nothing = false;
+  std::set<std::string> lost;
+  std::string mistake;
+};
+
+promise read_promise(const fs::path& readme, const std::vector<std::string>& ids) {
+  std::string text = grader::read_file(readme);
+  for (char& c : text) c = c == '\n' ? ' ' : c;
+  promise p;
+  const size_t start = text.find("It should lose");
+  REQUIRE(start != std::string::npos);
+  if (text.compare(start, 22, "It should lose no test") == 0) {
+    p.loses_nothing = true;
+    return p;
+  }
+  size_t keep = text.find("keep", start);
+  if (keep == std::string::npos) keep = text.size();
+  std::string family;  // the first part of the last full id: "a2t3" of "a2t3-shared-edge"
+  for (size_t at = text.find('`', start); at != std::string::npos && at < keep; at = text.find('`', at + 1)) {
+    const size_t close = text.find('`', at + 1);
+    if (close == std::string::npos) break;
+    const std::string token = text.substr(at + 1, close - at - 1);
+    const bool naming = at >= 7 && text.compare(at - 7, 7, "naming ") == 0;
+    at = close;
+    if (naming) {
+      p.mistake = token;
+      continue;
+    }
+    std::vector<std::string> matches;
+    for (const std::string& id : ids) {
+      if (token.back() == '*') {
+        if (id.rfind(token.substr(0, token.size() - 1), 0) == 0) matches.push_back(id);
+      } else if (token.front() == '-') {
+        if (id.rfind(family + "-", 0) == 0 && id.size() > token.size() &&
+            id.compare(id.size() - token.size(), token.size(), token) == 0) {
+          matches.push_back(id);
+        }
+      } else if (id == token) {
+        matches.push_back(id);
+      }
+    }
+    INFO(readme.string() << ": `" << token << "`");
+    CHECK(!matches.empty());  // the README names a test that exists
+    if (token.front() != '-') family = token.substr(0, token.find('-'));
+    p.lost.insert(matches.begin(), matches.end());
+  }
+  return p;
+}
+
+}  // namespace
+
 TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][samples]") {
   for (const std::string a : {"a0", "a1", "a2"}) {
     const fs::path samples = kit().root / "grader" / "samples" / a;
     if (!fs::is_directory(samples)) continue;
+    // Test names (in results.json) to ids (in the README).
+    std::map<std::string, std::string> id_of;
+    std::vector<std::string> ids;
+    for (const auto& file : fs::directory_iterator(kit().tests_dir(a))) {
+      const json test = json::parse(grader::read_file(file.path()));
+      id_of[test["name"]] = test["id"];
+      ids.push_back(test["id"]);
+    }
     for (const auto& entry : fs::directory_iterator(samples)) {
-      if (!entry.is_directory()) continue;
+      if (!entry.is_directory() || !fs::exists(entry.path() / "README.md")) continue;
       const std::string sample = entry.path().filename().string();
       INFO(a << "/" << sample);
+      const promise p = read_promise(entry.path() / "README.md", ids);
       grader::temp_dir dir("grading-test-");
       const graded g = grade(a, entry.path(), dir.path() / "out");
-      if (sample == "correct") {
-        // "It should lose no test: full marks on every test."
-        CHECK(g.results["score"].get<double>() == Approx(max_score(g.results)));
-        continue;
-      }
-      // A classic mistake: it loses points, and the feedback of a test it fails names the mistake.
-      CHECK(g.results["score"].get<double>() < max_score(g.results));
       bool named = false;
       for (const json& t : g.results["tests"]) {
-        for (const json& tag : t["tags"]) named = named || tag.get<std::string>().rfind("mistake:", 0) == 0;
+        const std::string id = id_of[t["name"]];
+        INFO(id << ": " << t["output"]);
+        const bool lost = p.lost.count(id) > 0;
+        CHECK(t["status"] == (lost ? "failed" : "passed"));
+        if (lost && has_tag(t, "mistake:" + p.mistake)) named = true;
       }
-      CHECK(named);
+      if (p.loses_nothing) {
+        CHECK(g.results["score"].get<double>() == Approx(max_score(g.results)));
+      } else {
+        INFO("the mistake " << p.mistake);
+        CHECK(!p.mistake.empty());
+        CHECK(named);
+      }
     }
   }
 }
