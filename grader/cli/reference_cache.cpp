@@ -1,11 +1,14 @@
 #include "reference_cache.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <cstdlib>
 #include <mutex>
 
 #include "atomic_file.h"
@@ -109,6 +112,18 @@ class file_lock {
 };
 
 std::mutex build_mutex;  // threads of one process; the lock file is for other processes
+
+// Runs of grader processes that were killed: runs/.run-<pid>-<n> whose process is gone.
+void remove_abandoned_runs(const fs::path& runs) {
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(runs, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(".run-", 0) != 0) continue;
+    const pid_t pid = pid_t(std::atol(name.c_str() + 5));
+    if (pid <= 0 || pid == ::getpid() || ::kill(pid, 0) == 0 || errno == EPERM) continue;
+    fs::remove_all(entry.path(), error);
+  }
+}
 
 void build_into(const fs::path& dir, reference_build& b, const manifest& kit, const toolchain& tools, int jobs,
                 const sandbox& box, std::ostream* log) {
@@ -225,7 +240,10 @@ reference_build prepare_reference(const manifest& kit, const toolchain& tools, c
       return std::nullopt;
     }
   };
-  if (auto done = finished()) return *done;
+  if (auto done = finished()) {
+    remove_abandoned_runs(dir / "runs");
+    return *done;
+  }
 
   std::lock_guard<std::mutex> in_process(build_mutex);
   make_folder(base);
