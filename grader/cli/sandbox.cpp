@@ -121,6 +121,20 @@ void chown_tree(const fs::path& root, int uid) {
 
 bool contains(const std::string& text, const char* what) { return text.find(what) != std::string::npos; }
 
+// In a sanitizer build a crash is a report and an exit status: "AddressSanitizer: SEGV on unknown
+// address 0x000000000010", or UBSan's "runtime error: ..." line. Empty when there is none.
+std::string sanitizer_report(const std::string& err) {
+  for (const char* marker : {"ERROR: AddressSanitizer: ", "ERROR: LeakSanitizer: ", "runtime error: "}) {
+    const size_t at = err.find(marker);
+    if (at == std::string::npos) continue;
+    const size_t start = std::string(marker) == "runtime error: " ? at : at + 7;
+    std::string line = err.substr(start, err.find('\n', start) - start);
+    const size_t pc = line.find(" (pc ");
+    return pc == std::string::npos ? line : line.substr(0, pc);
+  }
+  return "";
+}
+
 // $GRADER_SANDBOX=rlimits-no-landlock: the bare rlimits mode (to test it, or on a kernel whose
 // Landlock misbehaves).
 bool landlock_disabled() {
@@ -166,6 +180,7 @@ std::string sandbox_outcome::describe() const {
     case kind::exit_status:
       return "exited with status " + std::to_string(exit_code) + " (an error it reported itself; see its stderr)";
     case kind::crashed: {
+      if (signal == 0) return "crashed: " + detail;
       std::string text = "crashed: " + signal_name(signal);
       if (signal == SIGSEGV || signal == SIGBUS) text += ", an access outside an array or through a bad pointer?";
       if (signal == SIGABRT) text += ", a failed assertion or an uncaught exception?";
@@ -309,12 +324,15 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
     o.detail = "the limit is " + seconds(std::ceil(l.cpu_s)) + " of CPU time";
   } else if ((o.signal != 0 || r.exit_code != 0) &&
              (contains(r.err, "bad_alloc") || contains(r.err, "Cannot allocate memory") ||
-              contains(r.err, "out of memory") ||
+              contains(r.err, "out of memory") || contains(r.err, "rss limit exhausted") ||
               (l.address_space > 0 && double(r.max_rss_kb) * 1024 > 0.8 * double(l.address_space)))) {
     o.what = sandbox_outcome::kind::memory_limit;
     o.detail = "the limit is " + mib(l.address_space) + " of address space";
   } else if (o.signal != 0) {
     o.what = sandbox_outcome::kind::crashed;
+  } else if (const std::string report = sanitizer_report(r.err); r.exit_code != 0 && !report.empty()) {
+    o.what = sandbox_outcome::kind::crashed;  // a sanitizer build: the report replaces the signal
+    o.detail = report;
   } else if (r.exit_code != 0) {
     o.what = sandbox_outcome::kind::exit_status;
   } else {

@@ -37,4 +37,11 @@ add_dependencies(grader_grading_tests grader)
 catch_discover_tests(grader_grading_tests TEST_PREFIX "grader/cli/" TEST_SPEC "~[no_asan]"
                      PROPERTIES LABELS "grader" TIMEOUT 900)
 catch_discover_tests(grader_grading_tests TEST_PREFIX "grader/cli/" TEST_SPEC "[no_asan]"
-                     PROPERTIES LABELS "grader;no_asan" TIMEOUT 900)
+                     TEST_LIST grader_no_asan_tests PROPERTIES LABELS "grader" TIMEOUT 900)
+# catch_discover_tests cannot pass a list of labels: no_asan is added once the tests are known.
+set(no_asan_labels "${CMAKE_CURRENT_BINARY_DIR}/grader_no_asan_labels.cmake")
+file(WRITE "${no_asan_labels}"
+     "foreach(test IN LISTS grader_no_asan_tests)\n"
+     "  set_tests_properties(\"\${test}\" PROPERTIES LABELS \"grader;no_asan\")\n"
+     "endforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${no_asan_labels}")

@@ -283,8 +283,10 @@ TEST_CASE("hostile: an endless loop fails A2T1's tests only", "[grading][hostile
 TEST_CASE("hostile: a crash is reported with its signal", "[grading][hostile]") {
   // Address 16 through a volatile pointer: a store the optimiser must keep (a null one it may drop).
   const std::string crash = "  *reinterpret_cast<volatile int*>(16) = 1;";
-  if (bubblewrap_works()) check_hostile("", crash, expect::a2t1_fails_at_run_time, "crashed: SIGSEGV");
-  check_hostile("", crash, expect::a2t1_fails_at_run_time, "crashed: SIGSEGV", rlimits);
+  // A sanitizer build reports the crash itself ("crashed: AddressSanitizer: SEGV on unknown address").
+  const std::string phrase = kit().sanitize ? "crashed: AddressSanitizer: SEGV" : "crashed: SIGSEGV";
+  if (bubblewrap_works()) check_hostile("", crash, expect::a2t1_fails_at_run_time, phrase);
+  check_hostile("", crash, expect::a2t1_fails_at_run_time, phrase, rlimits);
 }
 
 TEST_CASE("hostile: allocating without bound is stopped by the memory limit", "[grading][hostile][no_asan]") {

@@ -84,7 +84,7 @@ TEST_CASE("intake: a folder: task files copied, others listed as unknown, missin
   CHECK(staged == 3);
 }
 
-TEST_CASE("intake: the shallowest copy of a task file wins; the others are listed", "[intake]") {
+TEST_CASE("intake: the shallowest copy of a task file wins, the others are listed", "[intake]") {
   intake_run run;
   const fs::path submission = run.dir.path() / "bob";
   write(submission / "a2" / "inside_triangle.cpp", "// the one in a2/\n");

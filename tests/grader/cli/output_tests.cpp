@@ -170,7 +170,7 @@ TEST_CASE("gradebook.csv: a row per submission, a column per test, quoted where 
   CHECK(csv_field("say \"hi\"") == "\"say \"\"hi\"\"\"");
 }
 
-TEST_CASE("write_file_atomic: readers see the old or the new file, never a part; no temporary left", "[atomic]") {
+TEST_CASE("write_file_atomic: readers see the old or the new file, never a part, and no temporary is left", "[atomic]") {
   temp_dir dir("atomic-test-");
   const fs::path file = dir.path() / "results.json";
   const std::string a(1 << 20, 'a'), b(1 << 20, 'b');
