@@ -1,6 +1,7 @@
 add_library(kit_framework STATIC
   triangle.cpp
   rasterizer.cpp
+  exact_raster.cpp
   clip.cpp
   line.cpp
   sample_pattern.cpp

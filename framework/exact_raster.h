@@ -1,0 +1,207 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "sample_pattern.h"
+
+// Exact triangle coverage (docs/robustness.md): screen coordinates are snapped to a grid of
+// 1/256 pixel (8 sub-pixel bits, round to nearest, as Direct3D 11 specifies), edge functions are
+// evaluated in 64-bit integers, and a sample exactly on an edge belongs to the triangle when the
+// edge is a top or left edge (docs/conventions.md, +y up). Triangles that share an edge therefore
+// cover each sample exactly once; the winding does not change coverage; a triangle whose snapped
+// area is zero covers nothing.
+//
+// Traversal visits the triangle's bounding box, clamped to the image, in 8 x 8 blocks: a block
+// that no sample of which can be inside is skipped, a block entirely inside is visited without
+// per-sample tests, the others are tested with incremental edge functions. Visitors are template
+// callbacks; nothing is allocated per pixel.
+namespace rst {
+
+namespace exact {
+inline constexpr int subpixel_bits = 8;
+inline constexpr int64_t unit = int64_t(1) << subpixel_bits;  // one pixel in grid units
+// Vertices with |x|, |y| <= guard_band pixels are snapped as they are. Bounds that follow (all in
+// grid units, 2^29 = guard_band * unit): coordinates <= 2^29, edge vectors <= 2^30, a sample in
+// the image minus a vertex < 2^30 (images are at most 2^14 pixels), so an edge function
+// dx * (Y - y0) - dy * (X - x0) is below 2^61 and never overflows 64 bits. A triangle with a vertex
+// beyond the guard band is first clipped to the square [-guard_band, guard_band]^2 in double
+// precision (docs/robustness.md).
+inline constexpr double guard_band = 2097152.0;  // 2^21 pixels
+inline constexpr int max_image_size = 16384;     // = 2^14, rst::rasterizer's limit too
+
+// A coordinate in pixels to grid units: round to nearest (ties to even, the default rounding mode).
+int64_t snap(double pixels);
+}  // namespace exact
+
+// A counter-clockwise triangle with non-zero area, vertices in grid units.
+struct snapped_triangle {
+  int64_t x[3], y[3];
+};
+
+// One screen-space triangle, validated and snapped. Usually one snapped triangle; a triangle
+// reaching beyond the guard band becomes the fan of its clipped polygon (up to five).
+class exact_triangle {
+public:
+  // The x and y of v[0], v[1], v[2] (a Triangle's v). Throws std::invalid_argument naming the
+  // vertex when a coordinate is NaN or infinite.
+  explicit exact_triangle(const Eigen::Vector3f* v);
+  exact_triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c);
+
+  int part_count() const { return parts; }
+  const snapped_triangle& part(int i) const { return part_[i]; }
+  bool empty() const { return parts == 0; }
+
+private:
+  void add_part(const int64_t (&x)[3], const int64_t (&y)[3], int64_t polygon_orientation);
+
+  snapped_triangle part_[5];
+  int parts = 0;
+};
+
+// Sample positions as offsets from a pixel's lower-left corner, in grid units (a pattern's
+// offsets snapped like vertices; the course's 2x2 grid and the Direct3D patterns lie on the grid).
+class exact_samples {
+public:
+  explicit exact_samples(const sample_pattern& pattern);
+  int count() const { return int(x.size()); }
+
+  std::vector<int32_t> x, y;
+  int32_t min_x = 0, max_x = 0, min_y = 0, max_y = 0;
+};
+
+namespace exact_detail {
+
+// Edge function E(X, Y) = a * (X - x0) + b * (Y - y0) + bias, >= 0 where a sample is covered:
+// a = -dy, b = dx for the counter-clockwise edge (dx, dy) from (x0, y0); bias = -1 unless the edge
+// is a top or left edge, so that E = 0 counts only there.
+struct edge {
+  int64_t a, b, x0, y0, bias;
+  int64_t at(int64_t X, int64_t Y) const { return a * (X - x0) + b * (Y - y0) + bias; }
+};
+
+inline void make_edges(const snapped_triangle& t, edge (&e)[3]) {
+  for (int k = 0; k < 3; ++k) {
+    const int j = (k + 1) % 3;
+    const int64_t dx = t.x[j] - t.x[k], dy = t.y[j] - t.y[k];
+    // +y up, counter-clockwise: a left edge runs downwards, a top edge is horizontal and runs leftwards.
+    const bool top_left = dy < 0 || (dy == 0 && dx < 0);
+    e[k] = {-dy, dx, t.x[k], t.y[k], top_left ? 0 : -1};
+  }
+}
+
+inline int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+inline int clamp_to_int(int64_t v, int lo, int hi) { return int(std::clamp<int64_t>(v, lo, hi)); }
+
+inline constexpr int block = 8;
+
+// Visits the blocks of the triangle's pixel box (clamped to the image) that hold a covered
+// sample: full(x0, x1, y0, y1) when every sample of pixels [x0, x1) x [y0, y1) is covered,
+// partial(x0, x1, y0, y1, edges) otherwise. Sample offsets lie in [min_x, max_x] x [min_y, max_y].
+template <class Full, class Partial>
+void for_each_block(const snapped_triangle& t, int32_t min_x, int32_t max_x, int32_t min_y, int32_t max_y, int width,
+                    int height, Full&& full, Partial&& partial) {
+  edge e[3];
+  make_edges(t, e);
+  const int64_t lo_x = std::min({t.x[0], t.x[1], t.x[2]}), hi_x = std::max({t.x[0], t.x[1], t.x[2]});
+  const int64_t lo_y = std::min({t.y[0], t.y[1], t.y[2]}), hi_y = std::max({t.y[0], t.y[1], t.y[2]});
+  // Pixel p can hold a covered sample when p * unit + [min, max] meets [lo, hi].
+  const int x0 = clamp_to_int(-floor_div(max_x - lo_x, exact::unit), 0, width);
+  const int x1 = clamp_to_int(floor_div(hi_x - min_x, exact::unit) + 1, 0, width);
+  const int y0 = clamp_to_int(-floor_div(max_y - lo_y, exact::unit), 0, height);
+  const int y1 = clamp_to_int(floor_div(hi_y - min_y, exact::unit) + 1, 0, height);
+  for (int by = y0; by < y1; by += block) {
+    const int by1 = std::min(by + block, y1);
+    const int64_t Y = by * exact::unit + min_y, h = (by1 - 1 - by) * exact::unit + max_y - min_y;
+    for (int bx = x0; bx < x1; bx += block) {
+      const int bx1 = std::min(bx + block, x1);
+      const int64_t X = bx * exact::unit + min_x, w = (bx1 - 1 - bx) * exact::unit + max_x - min_x;
+      bool inside = true, outside = false;
+      for (const edge& k : e) {
+        // E is affine: its extremes over the block's sample rectangle are at corners.
+        const int64_t c = k.at(X, Y), ex = k.a * w, ey = k.b * h;
+        const int64_t hi = c + std::max<int64_t>(ex, 0) + std::max<int64_t>(ey, 0);
+        const int64_t lo = c + std::min<int64_t>(ex, 0) + std::min<int64_t>(ey, 0);
+        outside |= hi < 0;
+        inside &= lo >= 0;
+      }
+      if (outside) continue;
+      if (inside)
+        full(bx, bx1, by, by1);
+      else
+        partial(bx, bx1, by, by1, e);
+    }
+  }
+}
+
+}  // namespace exact_detail
+
+// One sample per pixel at its centre: span(y, x_begin, x_end) for each run of covered pixels
+// [x_begin, x_end) of row y (a run never crosses an 8-pixel block boundary).
+template <class Span>
+void for_each_covered_span(const exact_triangle& t, int width, int height, Span&& span) {
+  using exact_detail::edge;
+  constexpr int32_t centre = int32_t(exact::unit / 2);
+  for (int p = 0; p < t.part_count(); ++p)
+    exact_detail::for_each_block(
+        t.part(p), centre, centre, centre, centre, width, height,
+        [&](int x0, int x1, int y0, int y1) {
+          for (int y = y0; y < y1; ++y) span(y, x0, x1);
+        },
+        [&](int x0, int x1, int y0, int y1, const edge(&e)[3]) {
+          for (int y = y0; y < y1; ++y) {
+            const int64_t X = x0 * exact::unit + centre, Y = y * exact::unit + centre;
+            int64_t e0 = e[0].at(X, Y), e1 = e[1].at(X, Y), e2 = e[2].at(X, Y);
+            const int64_t s0 = e[0].a * exact::unit, s1 = e[1].a * exact::unit, s2 = e[2].a * exact::unit;
+            int begin = -1, x = x0;
+            for (; x < x1; ++x, e0 += s0, e1 += s1, e2 += s2) {
+              const bool in = (e0 | e1 | e2) >= 0;  // all three non-negative
+              if (in && begin < 0) begin = x;
+              if (!in && begin >= 0) break;  // a row meets a convex triangle in one run
+            }
+            if (begin >= 0) span(y, begin, x);
+          }
+        });
+}
+
+// One sample per pixel at its centre: pixel(x, y) for each covered pixel.
+template <class Pixel>
+void for_each_covered_pixel(const exact_triangle& t, int width, int height, Pixel&& pixel) {
+  for_each_covered_span(t, width, height, [&](int y, int x0, int x1) {
+    for (int x = x0; x < x1; ++x) pixel(x, y);
+  });
+}
+
+// Every sample of a pattern: sample(x, y, s) for each covered sample s of pixel (x, y).
+template <class Sample>
+void for_each_covered_sample(const exact_triangle& t, const exact_samples& samples, int width, int height,
+                             Sample&& sample) {
+  using exact_detail::edge;
+  const int n = samples.count();
+  for (int p = 0; p < t.part_count(); ++p)
+    exact_detail::for_each_block(
+        t.part(p), samples.min_x, samples.max_x, samples.min_y, samples.max_y, width, height,
+        [&](int x0, int x1, int y0, int y1) {
+          for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x)
+              for (int s = 0; s < n; ++s) sample(x, y, s);
+        },
+        [&](int x0, int x1, int y0, int y1, const edge(&e)[3]) {
+          for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) {
+              const int64_t X = x * exact::unit, Y = y * exact::unit;
+              const int64_t e0 = e[0].at(X, Y), e1 = e[1].at(X, Y), e2 = e[2].at(X, Y);
+              for (int s = 0; s < n; ++s) {
+                const int64_t sx = samples.x[s], sy = samples.y[s];
+                if (((e0 + e[0].a * sx + e[0].b * sy) | (e1 + e[1].a * sx + e[1].b * sy) |
+                     (e2 + e[2].a * sx + e[2].b * sy)) >= 0)
+                  sample(x, y, s);
+              }
+            }
+        });
+}
+
+}  // namespace rst
