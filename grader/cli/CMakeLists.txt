@@ -21,9 +21,11 @@ add_library(grader_cli STATIC
   process.cpp
   reference_cache.cpp
   report.cpp
+  result_table.cpp
   results.cpp
   sandbox.cpp
   seccomp_filter.cpp
+  selftest.cpp
   submission_output.cpp
   symbols.cpp
   temp_dir.cpp

@@ -1,4 +1,5 @@
 #include "batch.h"
+#include "points_text.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -27,12 +28,6 @@ namespace {
 
 std::string lower(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(), ::tolower);
-  return text;
-}
-
-std::string points(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", value);
   return text;
 }
 
@@ -109,7 +104,7 @@ int run_batch(const manifest& kit, const batch_options& options, const sandbox& 
       char seconds[32];
       std::snprintf(seconds, sizeof(seconds), "%.1f s",
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
-      line = entry.name + ": " + points(std::round(score * 100) / 100) + " / " + points(max) + " (" + seconds +
+      line = entry.name + ": " + points_text(std::round(score * 100) / 100) + " / " + points_text(max) + " (" + seconds +
              (r.build_ok ? "" : ", build errors") + ")";
     } catch (const std::exception& e) {
       line = entry.name + ": GRADER ERROR: " + e.what();
@@ -133,7 +128,7 @@ int run_batch(const manifest& kit, const batch_options& options, const sandbox& 
   size_t graded = 0;
   for (const gradebook_row& row : rows) {
     out << std::left << std::setw(int(width)) << row.submission << "  "
-        << (row.graded ? points(row.total) + " / " + points(max) : std::string("not graded"));
+        << (row.graded ? points_text(row.total) + " / " + points_text(max) : std::string("not graded"));
     if (!row.mistakes.empty()) {
       out << "  (";
       for (size_t i = 0; i < row.mistakes.size(); ++i) out << (i ? ", " : "") << row.mistakes[i];
@@ -147,7 +142,7 @@ int run_batch(const manifest& kit, const batch_options& options, const sandbox& 
   }
   char mean[64];
   std::snprintf(mean, sizeof(mean), "%.2f", graded ? sum / double(graded) : 0.0);
-  out << graded << " of " << rows.size() << " graded, mean " << mean << " / " << points(max) << "; "
+  out << graded << " of " << rows.size() << " graded, mean " << mean << " / " << points_text(max) << "; "
       << (results / "gradebook.csv").string() << "; " << std::fixed << std::setprecision(1)
       << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
   for (const std::string& e : errors) log << e << "\n";

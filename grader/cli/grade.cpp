@@ -73,7 +73,7 @@ test_result failed(const test_spec& spec, const std::string& output) {
 
 grading_context prepare_grading(const manifest& kit, const std::string& assignment,
                                 const std::vector<fs::path>& extra_test_dirs, int jobs, const sandbox& box,
-                                std::ostream* log) {
+                                std::ostream* log, const test_filter& selected) {
   grading_context context;
   context.kit = &kit;
   context.assignment = &kit.assignment(assignment);
@@ -83,9 +83,13 @@ grading_context prepare_grading(const manifest& kit, const std::string& assignme
   std::vector<fs::path> dirs;
   if (fs::is_directory(kit.tests_dir(assignment))) dirs.push_back(kit.tests_dir(assignment));
   dirs.insert(dirs.end(), extra_test_dirs.begin(), extra_test_dirs.end());
-  const std::vector<test_spec> specs = load_tests(dirs, assignment);
+  std::vector<test_spec> specs = load_tests(dirs, assignment);
   if (specs.empty())
     throw spec_error("no tests for " + assignment + " (looked in " + kit.tests_dir(assignment).string() + ")");
+  if (selected) {
+    specs.erase(std::remove_if(specs.begin(), specs.end(), [&](const test_spec& t) { return !selected(t); }), specs.end());
+    if (specs.empty()) throw spec_error("no test of " + assignment + " is selected");
+  }
 
   context.reference = prepare_reference(kit, context.tools, assignment, jobs, box, log);
   for (const test_spec& spec : specs) {

@@ -7,6 +7,7 @@
 // submission of a batch.
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <ostream>
 #include <string>
@@ -40,12 +41,15 @@ struct grading_context {
   std::vector<prepared_test> tests;
 };
 
-// Loads the tests (grader/tests/<a>/ plus extra folders), builds the reference side and runs
-// it on every test input and mistake model that is not cached yet. Throws spec_error for a bad
-// test file, grader_fault when the reference side fails.
+// Which of the loaded tests to grade (all of them when empty).
+using test_filter = std::function<bool(const test_spec&)>;
+
+// Loads the tests (grader/tests/<a>/ plus extra folders; those `keep` accepts), builds the
+// reference side and runs it on every test input and mistake model that is not cached yet. Throws
+// spec_error for a bad test file or when no test is left, grader_fault when the reference side fails.
 grading_context prepare_grading(const manifest& kit, const std::string& assignment,
                                 const std::vector<std::filesystem::path>& extra_test_dirs, int jobs, const sandbox& box,
-                                std::ostream* log);
+                                std::ostream* log, const test_filter& selected = {});
 
 // Grades `submission`; images go into image_dir. Never throws for anything the submission does
 // (that is a result); throws std::invalid_argument when it does not exist.

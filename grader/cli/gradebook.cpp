@@ -1,4 +1,5 @@
 #include "gradebook.h"
+#include "points_text.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -11,12 +12,6 @@ namespace grader {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", value);
-  return text;
-}
 
 }  // namespace
 
@@ -50,7 +45,7 @@ std::vector<gradebook_row> read_gradebook(const fs::path& out, const std::vector
             if (tests[k].name == test_name) column = k;
           }
         }
-        if (column < tests.size()) row.scores[column] = number(list[i].value("score", 0.0));
+        if (column < tests.size()) row.scores[column] = points_text(list[i].value("score", 0.0));
         for (const auto& tag : list[i].value("tags", nlohmann::json::array())) {
           if (tag.is_string() && tag.get<std::string>().rfind("mistake:", 0) == 0)
             mistakes.insert(tag.get<std::string>().substr(8));
@@ -73,11 +68,11 @@ std::string gradebook_csv(const std::vector<gradebook_row>& rows, const std::vec
   // The points of each test, so the table says what each column is out of.
   double max = 0;
   for (const test_spec& t : tests) max += t.bonus ? 0 : t.points;
-  csv += "(points)," + number(max);
-  for (const test_spec& t : tests) csv += "," + number(t.points);
+  csv += "(points)," + points_text(max);
+  for (const test_spec& t : tests) csv += "," + points_text(t.points);
   csv += ",\n";
   for (const gradebook_row& row : rows) {
-    csv += csv_field(row.submission) + "," + (row.graded ? number(row.total) : "not graded");
+    csv += csv_field(row.submission) + "," + (row.graded ? points_text(row.total) : "not graded");
     for (const std::string& score : row.scores) csv += "," + score;
     std::string mistakes;
     for (const std::string& m : row.mistakes) mistakes += (mistakes.empty() ? "" : " ") + m;

@@ -4,8 +4,10 @@
 //   grader reference <assignment> [--tests DIR]...
 //   grader list [<assignment> [--tests DIR]...]
 //   grader bench <assignment> [--submission PATH] [--count N]
+//   grader selftest <assignment> [<submission>] [--task ID]... [--test ID]... [--out DIR]
 // Exit status: 0 when grading completed (whatever the score), 2 for a usage error, 3 when the
-// grader itself failed (its reference side, a test file, the sandbox).
+// grader itself failed (its reference side, a test file, the sandbox). selftest alone answers 1
+// when a public test failed.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -18,8 +20,11 @@
 #include "grade.h"
 #include "manifest.h"
 #include "reference_cache.h"
+#include "points_text.h"
+#include "result_table.h"
 #include "results.h"
 #include "sandbox.h"
+#include "selftest.h"
 #include "submission_output.h"
 #include "temp_dir.h"
 #include "test_spec.h"
@@ -29,43 +34,10 @@ using namespace grader;
 
 namespace {
 
-std::string points(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", value);
-  return text;
-}
-
 void check_test_dirs(const std::vector<fs::path>& dirs) {
   for (const fs::path& dir : dirs) {
     if (!fs::is_directory(dir)) throw std::invalid_argument("--tests: no such folder: " + dir.string());
   }
-}
-
-void print_result(const grading_result& r, const assignment_info& a, const fs::path& out) {
-  const std::vector<std::string> numbers = test_numbers(r, a);
-  const double score = total_score(r), max = max_points(r);
-  for (size_t i = 0; i < r.tests.size(); ++i) {
-    const test_result& t = r.tests[i];
-    std::cout << std::left << std::setw(6) << numbers[i] << std::right << std::setw(6) << points(t.score) << " / "
-              << std::left << std::setw(5) << points(t.spec.points) << std::setw(7) << t.status << t.spec.name;
-    if (t.mistake) std::cout << "  [" << *t.mistake << "]";
-    std::cout << "\n";
-  }
-  std::cout << "total " << points(std::round(score * 100) / 100) << " / " << points(max) << " (" << r.sandbox
-            << " sandbox, " << std::fixed << std::setprecision(1) << r.execution_time << " s)\n"
-            << std::defaultfloat;
-  if (!r.missing_files.empty()) {
-    std::cout << "missing (stub graded):";
-    for (const std::string& f : r.missing_files) std::cout << " " << f;
-    std::cout << "\n";
-  }
-  if (!r.unknown_files.empty()) {
-    std::cout << "ignored:";
-    for (const std::string& f : r.unknown_files) std::cout << " " << f;
-    std::cout << "\n";
-  }
-  std::cout << "results: " << (out / "results.json").string() << "\nreport:  " << (out / "report.html").string()
-            << "\n";
 }
 
 }  // namespace
@@ -110,6 +82,17 @@ int main(int argc, char** argv) {
   bench->add_option("--submission", submission, "Default: the reference's task files");
   bench->add_option("--count", count, "Submissions in the batch")->check(CLI::Range(1, 500))->capture_default_str();
 
+  selftest_options self;
+  CLI::App* selftest = app.add_subcommand(
+      "selftest", "Run the public tests on your own task files, as the grader runs them; exit 1 if one fails");
+  selftest->add_option("assignment", self.assignment, "a0, a1, a2, ...")->required();
+  selftest->add_option("submission", self.submission, "Default: the kit's assignments/<assignment>/ (your files)");
+  selftest->add_option("--task", self.tasks, "Only the tests of this task id, e.g. A2T1 (repeatable)");
+  selftest->add_option("--test", self.test_ids, "Only this test id (repeatable; grader list shows them)");
+  selftest->add_option("--out", self.out, "Where results.json and report.html go (default: <build>/selftest/<a>)");
+  selftest->add_option("--tests", test_dirs, "A further folder of test files (repeatable)");
+  selftest->add_option("--jobs", self.jobs, "Parallel compiles and runs")->check(CLI::Range(1, 64))->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -132,8 +115,8 @@ int main(int argc, char** argv) {
         const std::vector<test_spec> tests = load_tests(dirs, name);
         double bonus = 0;
         for (const test_spec& t : tests) bonus += t.bonus ? t.points : 0;
-        std::cout << name << ": " << tests.size() << " tests, " << points(max_points(tests)) << " points";
-        if (bonus > 0) std::cout << " + " << points(bonus) << " bonus";
+        std::cout << name << ": " << tests.size() << " tests, " << points_text(max_points(tests)) << " points";
+        if (bonus > 0) std::cout << " + " << points_text(bonus) << " bonus";
         if (!a.upstream.empty()) {
           std::cout << " (builds on";
           for (const std::string& up : a.upstream) std::cout << " " << up;
@@ -150,16 +133,17 @@ int main(int argc, char** argv) {
             }
           }
           std::cout << "  " << task.id << "  " << std::left << std::setw(28) << task.file << std::right << std::setw(3)
-                    << task_tests << " tests " << std::setw(5) << points(task_points) << " points  " << task.title
+                    << task_tests << " tests " << std::setw(5) << points_text(task_points) << " points  " << task.title
                     << "\n";
         }
         for (const test_spec& t : tests) {
-          std::cout << "    " << std::left << std::setw(36) << t.id << std::right << std::setw(5) << points(t.points)
+          std::cout << "    " << std::left << std::setw(36) << t.id << std::right << std::setw(5) << points_text(t.points)
                     << "  " << std::left << std::setw(15) << to_string(t.visibility) << t.name << "\n";
         }
       }
       return 0;
     }
+    if (*selftest) assignment = self.assignment;
     kit.assignment(assignment);  // a usage error when unknown
     const sandbox& box = sandbox::instance();
     if (box.mode() == sandbox_mode::rlimits) {
@@ -175,7 +159,7 @@ int main(int argc, char** argv) {
       const fs::path out = out_dir;
       const std::unique_ptr<temp_dir> work = make_work_dir();
       const grading_result r = grade_into(context, submission, submission, out, work->path(), jobs);
-      print_result(r, *context.assignment, out);
+      print_result_table(std::cout, r, *context.assignment, out);
       return 0;
     }
     if (*batch) {
@@ -189,6 +173,10 @@ int main(int argc, char** argv) {
       std::cout << assignment << ": reference outputs of " << context.tests.size() << " tests and " << models
                 << " mistake models are in " << context.reference.dir.string() << "\n";
       return 0;
+    }
+    if (*selftest) {
+      self.extra_test_dirs = extra;
+      return run_selftest(kit, self, box, std::cout, std::cerr);
     }
     if (*bench) {
       return run_bench(kit, assignment, submission, count, std::cout);

@@ -1,4 +1,5 @@
 #include "report.h"
+#include "points_text.h"
 
 #include <cmath>
 #include <cstdio>
@@ -63,12 +64,6 @@ std::string base64(const std::string& bytes) {
 
 namespace {
 
-std::string points(double value) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", value);
-  return text;
-}
-
 std::string embedded_image(const fs::path& png, const std::string& caption) {
   std::string html = "<figure><figcaption>" + html_escape(caption) + "</figcaption>";
   std::ifstream in(png, std::ios::binary);
@@ -101,10 +96,10 @@ std::string report_html(const grading_result& result, const assignment_info& ass
   const double score = total_score(result), max = max_points(result);
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=en><head><meta charset=utf-8><title>" << html_escape(result.assignment) << ": "
-       << points(score) << " / " << points(max) << "</title><style>" << style << "</style></head><body>\n";
-  html << "<h1>" << html_escape(result.assignment) << ": " << points(score) << " / " << points(max) << " points</h1>\n";
+       << points_text(score) << " / " << points_text(max) << "</title><style>" << style << "</style></head><body>\n";
+  html << "<h1>" << html_escape(result.assignment) << ": " << points_text(score) << " / " << points_text(max) << " points</h1>\n";
   html << "<p>Submission <code>" << html_escape(result.submission) << "</code>, graded in "
-       << points(std::round(result.execution_time * 10) / 10) << " s; your code ran in a sandbox ("
+       << points_text(std::round(result.execution_time * 10) / 10) << " s; your code ran in a sandbox ("
        << html_escape(result.sandbox) << " mode).</p>\n";
   if (!result.missing_files.empty()) {
     html << "<p>Not in your submission, so the untouched stub was graded:";
@@ -127,7 +122,7 @@ std::string report_html(const grading_result& result, const assignment_info& ass
     if (t.spec.visibility != visibility::visible) {
       html << "<span class=badge>" << html_escape(to_string(t.spec.visibility)) << " on Gradescope</span>";
     }
-    html << "</td><td class=num>" << points(t.score) << " / " << points(t.spec.points) << "</td><td class=" << t.status
+    html << "</td><td class=num>" << points_text(t.score) << " / " << points_text(t.spec.points) << "</td><td class=" << t.status
          << ">" << t.status << "</td></tr>\n";
   }
   html << "</table>\n";
@@ -135,7 +130,7 @@ std::string report_html(const grading_result& result, const assignment_info& ass
   for (size_t i = 0; i < result.tests.size(); ++i) {
     const test_result& t = result.tests[i];
     html << "<h2 id=\"test-" << i << "\">" << numbers[i] << " " << html_escape(t.spec.name)
-         << " <span class=" << t.status << ">" << points(t.score) << " / " << points(t.spec.points) << "</span></h2>\n";
+         << " <span class=" << t.status << ">" << points_text(t.score) << " / " << points_text(t.spec.points) << "</span></h2>\n";
     if (t.spec.visibility == visibility::hidden) {
       // As on Gradescope, a hidden test shows nothing of its input or feedback to students; the
       // instructor finds it in results.json.

@@ -1,0 +1,89 @@
+#include "selftest.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grade.h"
+#include "points_text.h"
+#include "result_table.h"
+#include "submission_output.h"
+#include "temp_dir.h"
+
+namespace grader {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool contains(const std::vector<std::string>& items, const std::string& item) {
+  return std::find(items.begin(), items.end(), item) != items.end();
+}
+
+bool names_a_task_of(const test_spec& t, const std::vector<std::string>& tasks) {
+  return std::any_of(t.tasks.begin(), t.tasks.end(), [&](const std::string& id) { return contains(tasks, id); });
+}
+
+std::string indented(const std::string& text) {
+  std::string result = "    ";
+  for (char c : text) {
+    result += c;
+    if (c == '\n') result += "    ";
+  }
+  while (!result.empty() && (result.back() == ' ' || result.back() == '\n')) result.pop_back();
+  return result + "\n";
+}
+
+}  // namespace
+
+int run_selftest(const manifest& kit, const selftest_options& options, const sandbox& box, std::ostream& out,
+                 std::ostream& log) {
+  const assignment_info& assignment = kit.assignment(options.assignment);
+  const fs::path submission =
+      options.submission.empty() ? kit.root / "assignments" / options.assignment : options.submission;
+  if (!fs::exists(submission)) throw std::invalid_argument("no such submission: " + submission.string());
+  const fs::path out_dir = options.out.empty() ? kit.build_dir / "selftest" / options.assignment : options.out;
+  for (const std::string& id : options.tasks) {
+    if (std::none_of(assignment.tasks.begin(), assignment.tasks.end(), [&](const task_file& t) { return t.id == id; }))
+      throw std::invalid_argument("--task " + id + ": not a task of " + options.assignment);
+  }
+
+  const auto is_public = [](const test_spec& t) { return t.visibility == visibility::visible; };
+  std::vector<fs::path> dirs = {kit.tests_dir(options.assignment)};
+  dirs.insert(dirs.end(), options.extra_test_dirs.begin(), options.extra_test_dirs.end());
+  const std::vector<test_spec> all = load_tests(dirs, options.assignment);
+  for (const std::string& id : options.test_ids) {
+    if (std::none_of(all.begin(), all.end(), [&](const test_spec& t) { return t.id == id && is_public(t); }))
+      throw std::invalid_argument("--test " + id + ": not a public test of " + options.assignment +
+                                  " (grader list " + options.assignment + " shows them)");
+  }
+  const test_filter selected = [&](const test_spec& t) {
+    return is_public(t) && (options.tasks.empty() || names_a_task_of(t, options.tasks)) &&
+           (options.test_ids.empty() || contains(options.test_ids, t.id));
+  };
+  const grading_context context =
+      prepare_grading(kit, options.assignment, options.extra_test_dirs, options.jobs, box, &log, selected);
+
+  out << options.assignment << " self-test: " << context.tests.size() << " public test"
+      << (context.tests.size() == 1 ? "" : "s") << " on " << submission.string() << "\n";
+  const std::unique_ptr<temp_dir> work = make_work_dir();
+  const grading_result r = grade_into(context, submission, submission.string(), out_dir, work->path(), options.jobs);
+  grading_result shown = r;
+  shown.unknown_files.clear();  // the student's folder holds the app, the handout, ...: not worth a line
+  print_result_table(out, shown, assignment, out_dir);
+
+  size_t passed = 0;
+  for (const test_result& t : r.tests) passed += t.status == "passed";
+  const bool all_passed = passed == r.tests.size();
+  for (const test_result& t : r.tests) {
+    if (t.status == "passed") continue;
+    out << "\nFAILED " << t.spec.id << ": " << t.spec.name << "\n" << indented(t.output);
+  }
+  out << "\n" << passed << " of " << r.tests.size() << " public tests passed.";
+  if (all_passed) {
+    out << " The hidden tests check further cases of the same rubric rows (the handout's rubric lists them).\n";
+  } else {
+    out << " The feedback above, and the pictures in the report, say what went wrong.\n";
+  }
+  return all_passed ? 0 : 1;
+}
+
+}  // namespace grader
