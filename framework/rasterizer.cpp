@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -159,17 +160,38 @@ void rasterizer::draw(pos_buf_id pos_buffer, ind_buf_id ind_buffer, col_buf_id c
   const Eigen::Matrix4f model_view = view * model;
   const Eigen::Matrix4f mvp = projection * model_view;
 
-  for (size_t t = 0; t < indices.size(); ++t) {
-    std::vector<clip_vertex> polygon(3);
+  // The vertex stage first, once per vertex that a triangle uses, so that a bad vertex is reported
+  // before any pixel is written: finite positions and matrices can still overflow float (a huge
+  // scale, a huge coordinate), and an infinite or NaN clip position cannot be clipped or divided.
+  std::vector<Eigen::Vector4f> clip(positions.size());
+  std::vector<Eigen::Vector3f> view_pos(positions.size());
+  std::vector<char> transformed(positions.size(), 0);
+  for (size_t t = 0; t < indices.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       const int i = indices[t][k];
       if (i >= static_cast<int>(positions.size()) || i >= static_cast<int>(colors.size()))
         throw std::out_of_range(fmt::format(
             "rasterizer::draw: triangle {} uses vertex {}, but {} positions and {} colours are loaded", t, i,
             positions.size(), colors.size()));
-      const Eigen::Vector4f p(positions[i].x(), positions[i].y(), positions[i].z(), 1.0f);
-      polygon[k].position = mvp * p;
-      polygon[k].view_pos = (model_view * p).head<3>();
+      if (transformed[i]) continue;
+      transformed[i] = 1;
+      const Eigen::Vector4f p = positions[i].homogeneous();
+      clip[i] = mvp * p;
+      view_pos[i] = (model_view * p).head<3>();
+      if (!clip[i].allFinite() || !view_pos[i].allFinite())
+        throw std::invalid_argument(fmt::format(
+            "rasterizer::draw: triangle {} uses position {} ({}, {}, {}), which becomes ({}, {}, {}, {}) in clip "
+            "space: the model, view and projection matrices overflow float; nothing was drawn",
+            t, i, positions[i].x(), positions[i].y(), positions[i].z(), clip[i].x(), clip[i].y(), clip[i].z(),
+            clip[i].w()));
+    }
+
+  for (size_t t = 0; t < indices.size(); ++t) {
+    std::vector<clip_vertex> polygon(3);
+    for (int k = 0; k < 3; ++k) {
+      const int i = indices[t][k];
+      polygon[k].position = clip[i];
+      polygon[k].view_pos = view_pos[i];
       polygon[k].color = colors[i];
     }
     const std::vector<clip_vertex> visible = clip_polygon(polygon);
@@ -181,6 +203,15 @@ void rasterizer::draw(pos_buf_id pos_buffer, ind_buf_id ind_buffer, col_buf_id c
 }
 
 void rasterizer::draw_screen_triangles(const std::vector<Triangle>& triangles) {
+  // Triangle's members are public, so its setters' checks can be bypassed: check again, all
+  // triangles before any is drawn.
+  for (size_t i = 0; i < triangles.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (!triangles[i].v[k].allFinite() || !std::isfinite(triangles[i].w[k]) || triangles[i].w[k] == 0.0f)
+        throw std::invalid_argument(fmt::format(
+            "rasterizer::draw_screen_triangles: triangle {} vertex {} is ({}, {}, {}) with w = {}; positions must "
+            "be finite and w finite and non-zero; nothing was drawn",
+            i, k, triangles[i].v[k].x(), triangles[i].v[k].y(), triangles[i].v[k].z(), triangles[i].w[k]));
   for (const Triangle& t : triangles) {
     ++stats.triangles_in;
     ++stats.triangles_rasterized;
