@@ -179,6 +179,64 @@ TEST_CASE("grading: the untouched stubs get no task points and the grader does n
   }
 }
 
+// The self-test: the public tests only, through the same grading; exit 0 exactly when all pass.
+TEST_CASE("selftest: the reference passes every public test, the stubs fail every one but the format's",
+          "[grading][selftest]") {
+  for (const std::string a : {"a0", "a1", "a2"}) {
+    INFO(a);
+    grader::temp_dir dir("selftest-test-");
+    const fs::path submission = dir.path() / "reference";
+    grader::write_reference_submission(kit(), a, submission);
+    const grader::process_result ok =
+        run_grader({"selftest", a, submission.string(), "--out", (dir.path() / "ref").string(), "--jobs", "2"});
+    INFO("grader said:\n" << ok.out << ok.err);
+    CHECK(ok.exit_code == 0);
+    const json passed = json::parse(grader::read_file(dir.path() / "ref" / "results.json"));
+    REQUIRE(!passed["tests"].empty());
+    for (const json& t : passed["tests"]) {
+      CHECK(t["visibility"] == "visible");
+      CHECK(t["status"] == "passed");
+    }
+
+    const grader::process_result stubs = run_grader(
+        {"selftest", a, (kit().root / "assignments" / a).string(), "--out", (dir.path() / "stubs").string()});
+    INFO("grader said:\n" << stubs.out << stubs.err);
+    CHECK(stubs.exit_code == 1);
+    const json failed = json::parse(grader::read_file(dir.path() / "stubs" / "results.json"));
+    CHECK(failed["tests"].size() == passed["tests"].size());
+    for (const json& t : failed["tests"]) {
+      INFO(t["name"]);
+      CHECK(t["status"] == (is_build_test(t) ? "passed" : "failed"));
+      // Each failure is printed with its feedback.
+      if (!is_build_test(t)) CHECK(stubs.out.find("FAILED ") != std::string::npos);
+    }
+  }
+}
+
+TEST_CASE("selftest: --task and --test select public tests; a hidden or unknown id is a usage error",
+          "[grading][selftest]") {
+  grader::temp_dir dir("selftest-test-");
+  const grader::process_result one_task =
+      run_grader({"selftest", "a2", "--task", "A2T1", "--out", (dir.path() / "t").string()});
+  INFO(one_task.out << one_task.err);
+  CHECK(one_task.exit_code == 1);
+  const json results = json::parse(grader::read_file(dir.path() / "t" / "results.json"));
+  REQUIRE(!results["tests"].empty());
+  for (const json& t : results["tests"]) CHECK((is_build_test(t) || t["name"].get<std::string>().rfind("A2T1", 0) == 0));
+
+  std::string hidden_id;
+  for (const auto& entry : fs::directory_iterator(kit().tests_dir("a2"))) {
+    const json test = json::parse(grader::read_file(entry.path()));
+    if (test["visibility"] == "hidden") hidden_id = test["id"];
+  }
+  REQUIRE(!hidden_id.empty());
+  const grader::process_result hidden = run_grader({"selftest", "a2", "--test", hidden_id});
+  CHECK(hidden.exit_code == 2);
+  CHECK(hidden.err.find("not a public test") != std::string::npos);
+  const grader::process_result unknown = run_grader({"selftest", "a2", "--task", "A9T9"});
+  CHECK(unknown.exit_code == 2);
+}
+
 namespace {
 
 // What a sample's README promises, read from its sentence "It should lose ...": the ids of the
