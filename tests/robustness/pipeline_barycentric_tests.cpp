@@ -9,7 +9,9 @@
 // The test points must lie exactly on the edges: vertex coordinates are multiples of a power of
 // two, small enough that the points a + k/16 (b - a) are floats (checked).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "barycentric.h"
@@ -88,6 +90,42 @@ TEST_CASE("barycentric coordinates at vertices and on edges, for ordinary and th
   CHECK(worst.range <= tolerance);
   CHECK(worst.zero <= tolerance);
   CHECK(worst.one <= tolerance);
+}
+
+TEST_CASE("barycentric coordinates inside thin triangles match the exact ones within the tolerance", "[barycentric]") {
+  // Random float points inside (or, after rounding to float, a hair outside) triangles of aspect
+  // 1e-2 to 1e-6; the oracle evaluates the same formula in long double (64-bit mantissa) for the
+  // float point itself, so the rounding of the point does not count against the function.
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> unit(0, 1);
+  double worst = 0, worst_sum = 0;
+  for (double aspect : {1e-2, 1e-4, 1e-6}) {
+    const Eigen::Vector3f v[3] = {{3, 5, 0}, {803, 5 + float(800 * aspect), 0}, {411, 5 + float(1000 * aspect), 0}};
+    for (int n = 0; n < 2000; ++n) {
+      double s = unit(rng), t = unit(rng);
+      if (s + t > 1) s = 1 - s, t = 1 - t;
+      const Eigen::Vector2d a = v[0].head<2>().cast<double>(), b = v[1].head<2>().cast<double>(),
+                            c = v[2].head<2>().cast<double>();
+      const Eigen::Vector2f p = (a + s * (b - a) + t * (c - a)).cast<float>();
+      using ld = long double;
+      auto cross = [](ld ax, ld ay, ld bx, ld by) { return ax * by - ay * bx; };
+      const ld area = cross(ld(v[1].x()) - v[0].x(), ld(v[1].y()) - v[0].y(), ld(v[2].x()) - v[0].x(),
+                            ld(v[2].y()) - v[0].y());
+      const ld exact_alpha = cross(ld(v[1].x()) - p.x(), ld(v[1].y()) - p.y(), ld(v[2].x()) - p.x(),
+                                   ld(v[2].y()) - p.y()) / area;
+      const ld exact_beta = cross(ld(v[2].x()) - p.x(), ld(v[2].y()) - p.y(), ld(v[0].x()) - p.x(),
+                                  ld(v[0].y()) - p.y()) / area;
+      const auto [alpha, beta, gamma] = computeBarycentric2D(p.x(), p.y(), v);
+      const double e = double(std::max({std::abs(alpha - exact_alpha), std::abs(beta - exact_beta),
+                                        std::abs(gamma - (1 - exact_alpha - exact_beta))}));
+      worst = std::max(worst, e);
+      worst_sum = std::max(worst_sum, std::abs(double(alpha) + beta + gamma - 1));
+    }
+  }
+  INFO("6000 points; largest error against the exact coordinates " << worst << ", largest |sum - 1| " << worst_sum
+                                                                   << " (tolerance " << tolerance << ")");
+  CHECK(worst <= tolerance);
+  CHECK(worst_sum <= tolerance);
 }
 
 TEST_CASE("barycentric coordinates of a zero-area triangle are NaN, never a finite guess", "[barycentric]") {

@@ -146,29 +146,29 @@ TEST_CASE("vertices exactly on the near plane or the camera plane", "[clip][near
   }
 }
 
-TEST_CASE("a floor reaching behind the camera renders as its visible part with the right depth", "[clip][near][pipeline]") {
-  // A quad on the plane y = -1 from z = +5 (behind the camera) to z = -20, split into a triangle
-  // with two vertices behind the camera (visible part: a triangle) and one with one vertex behind
-  // (a quadrilateral). Expected: the quad clipped at z = -zNear, projected; at every lit pixel the
-  // depth of the floor along that pixel's ray, zFar (d - zNear) / (d (zFar - zNear)), and never a
-  // depth below 0 (which only a point nearer than the near plane can get).
-  const camera cam{60, 1, 0.1, 50, 64, 64};
-  const std::vector<Eigen::Vector3d> quad{{-10, -1, 5}, {10, -1, 5}, {10, -1, -20}, {-10, -1, -20}};
-  std::vector<Eigen::Vector3f> positions;
-  for (const auto& p : quad) positions.push_back(p.cast<float>());
-  rst::rasterizer r(cam.width, cam.height);
-  kit_robustness::draw_view_space(r, cam, positions, {{0, 1, 2}, {0, 2, 3}}, {white, white, white, white});
+namespace {
 
-  const auto visible = kit_robustness::project_polygon(kit_robustness::clip_near_view(quad, cam.z_near), cam);
+// Draws the triangles of the planar convex polygon `view` (a fan from vertex 0) and checks the
+// picture: coverage as the polygon clipped at z = -zNear and projected; at every lit pixel the
+// depth of the polygon's plane along that pixel's ray, zFar (d - zNear) / (d (zFar - zNear)); and
+// never a depth below 0, which only a point nearer than the near plane can get.
+void check_clipped_render(const camera& cam, const std::vector<Eigen::Vector3d>& view, size_t triangles_rasterized) {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Vector3i> fan;
+  for (const auto& p : view) positions.push_back(p.cast<float>());
+  for (int i = 1; i + 1 < int(view.size()); ++i) fan.emplace_back(0, i, i + 1);
+  rst::rasterizer r(cam.width, cam.height);
+  kit_robustness::draw_view_space(r, cam, positions, fan, std::vector<Eigen::Vector3f>(view.size(), white));
+
+  const auto visible = kit_robustness::project_polygon(kit_robustness::clip_near_view(view, cam.z_near), cam);
   const auto coverage = kit_robustness::compare_coverage(r, visible, 1e-2);
   INFO("expected (top row first):\n" << coverage.expected_ascii << "got:\n" << kit_test::ascii(r));
   CHECK(coverage.checked > cam.width * cam.height * 3 / 4);
   CHECK(coverage.wrong == 0);
-  CHECK(r.counters().triangles_in == 2);
   CHECK(r.counters().triangles_clipped_away == 0);
-  INFO("the two-behind triangle stays a triangle, the one-behind triangle becomes a quad (2 triangles)");
-  CHECK(r.counters().triangles_rasterized == 3);
+  CHECK(r.counters().triangles_rasterized == triangles_rasterized);
 
+  const Eigen::Vector3d normal = (view[1] - view[0]).cross(view[2] - view[0]);
   const double tan_half = std::tan(cam.fov * M_PI / 360);
   double worst = 0, lowest = 1;
   int lit = 0;
@@ -178,14 +178,36 @@ TEST_CASE("a floor reaching behind the camera renders as its visible part with t
       if (stored == std::numeric_limits<float>::infinity()) continue;
       ++lit;
       lowest = std::min(lowest, double(stored));
-      const double y_ndc = 2 * (y + 0.5) / cam.height - 1;
-      const double d = -1 / (y_ndc * tan_half);  // the ray through the centre meets y = -1 at z = -d
+      // The ray through the pixel centre, (x_ndc aspect tan, y_ndc tan, -1) t, meets the plane at
+      // distance d = t.
+      const Eigen::Vector3d dir((2 * (x + 0.5) / cam.width - 1) * cam.aspect * tan_half,
+                                (2 * (y + 0.5) / cam.height - 1) * tan_half, -1);
+      const double d = normal.dot(view[0]) / normal.dot(dir);
       worst = std::max(worst, std::abs(stored - kit_robustness::exact_depth(d, cam.z_near, cam.z_far)));
     }
   INFO(lit << " lit pixels; largest depth error " << worst << ", smallest depth " << lowest);
-  CHECK(lit > cam.width * cam.height / 3);
+  CHECK(lit > cam.width * cam.height / 8);
   CHECK(worst <= 1e-5);
   CHECK(lowest >= 0);
+}
+
+}  // namespace
+
+TEST_CASE("a floor reaching behind the camera renders as its visible part with the right depth", "[clip][near][pipeline]") {
+  // A quad on the plane y = -1 from z = +5 (behind the camera) to z = -20, split into a triangle
+  // with two vertices behind the camera (visible part: a triangle) and one with one vertex behind
+  // (a quadrilateral, drawn as 2 triangles): 3 triangles rasterized.
+  check_clipped_render({60, 1, 0.1, 50, 64, 64}, {{-10, -1, 5}, {10, -1, 5}, {10, -1, -20}, {-10, -1, -20}}, 3);
+}
+
+TEST_CASE("a triangle whose near-plane cut crosses the middle of the image", "[clip][near][pipeline]") {
+  // A and B 2 units in front, C 1 unit behind the camera, placed so that the triangle meets the
+  // near plane (z = -0.1) on the line y = 0, x from -0.18 to 0.18: the cut runs across the whole
+  // image through its centre, and the part of the triangle between the near plane and the camera
+  // would be drawn just above it, with depths below 0, by a clipper that clipped at the camera
+  // plane instead.
+  const double yc = -0.5 + 3 / 1.9 * 0.5;  // y(z) = -0.5 + (z + 2) (yc + 0.5) / 3 is 0 at z = -0.1
+  check_clipped_render({60, 1, 0.1, 50, 64, 64}, {{-0.5, -0.5, -2}, {0.5, -0.5, -2}, {0, yc, 1}}, 2);
 }
 
 TEST_CASE("triangles touching the camera plane render without error, as their visible part", "[clip][near][pipeline]") {
