@@ -22,6 +22,7 @@ add_library(grader_cli STATIC
   reference_cache.cpp
   report.cpp
   result_table.cpp
+  rubric.cpp
   results.cpp
   sandbox.cpp
   seccomp_filter.cpp

@@ -4,6 +4,7 @@
 //   grader reference <assignment> [--tests DIR]...
 //   grader list [<assignment> [--tests DIR]...]
 //   grader bench <assignment> [--submission PATH] [--count N]
+//   grader rubric <assignment> [--handout FILE [--check]]
 //   grader selftest <assignment> [<submission>] [--task ID]... [--test ID]... [--out DIR]
 // Exit status: 0 when grading completed (whatever the score), 2 for a usage error, 3 when the
 // grader itself failed (its reference side, a test file, the sandbox). selftest alone answers 1
@@ -14,6 +15,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "atomic_file.h"
 #include "batch.h"
 #include "bench.h"
 #include "evaluation.h"
@@ -23,6 +25,7 @@
 #include "points_text.h"
 #include "result_table.h"
 #include "results.h"
+#include "rubric.h"
 #include "sandbox.h"
 #include "selftest.h"
 #include "submission_output.h"
@@ -81,6 +84,15 @@ int main(int argc, char** argv) {
   bench->add_option("assignment", assignment)->required();
   bench->add_option("--submission", submission, "Default: the reference's task files");
   bench->add_option("--count", count, "Submissions in the batch")->check(CLI::Range(1, 500))->capture_default_str();
+
+  std::string handout;
+  bool check = false;
+  CLI::App* rubric_cmd = app.add_subcommand(
+      "rubric", "The handout's rubric and public-test tables, from grader/rubrics/<a>.json and the test files");
+  rubric_cmd->add_option("assignment", assignment)->required();
+  rubric_cmd->add_option("--handout", handout, "Write them into this handout, between its rubric markers");
+  rubric_cmd->add_flag("--check", check, "With --handout: change nothing, exit 1 when the handout is stale");
+  rubric_cmd->add_option("--tests", test_dirs, "A further folder of test files (repeatable)");
 
   selftest_options self;
   CLI::App* selftest = app.add_subcommand(
@@ -141,6 +153,33 @@ int main(int argc, char** argv) {
                     << "  " << std::left << std::setw(15) << to_string(t.visibility) << t.name << "\n";
         }
       }
+      return 0;
+    }
+    if (*rubric_cmd) {
+      kit.assignment(assignment);
+      std::vector<fs::path> dirs = {kit.tests_dir(assignment)};
+      dirs.insert(dirs.end(), extra.begin(), extra.end());
+      const rubric r = load_rubric(kit.root / "grader" / "rubrics" / (assignment + ".json"));
+      const std::string section =
+          rubric_begin_marker(assignment) + "\n\n" + rubric_markdown(r, load_tests(dirs, assignment), assignment) + "\n";
+      if (check && handout.empty()) throw std::invalid_argument("rubric --check needs --handout FILE");
+      if (handout.empty()) {
+        std::cout << section;
+        return 0;
+      }
+      const std::string old_text = read_file(handout);
+      const std::string new_text = handout_with_rubric(old_text, section, handout);
+      if (new_text == old_text) {
+        std::cout << handout << ": the rubric is up to date\n";
+        return 0;
+      }
+      if (check) {
+        std::cout << handout << ": the rubric is stale; run: build/bin/grader rubric " << assignment << " --handout "
+                  << handout << "\n";
+        return 1;
+      }
+      write_file_atomic(handout, new_text);
+      std::cout << handout << ": rubric updated\n";
       return 0;
     }
     if (*selftest) assignment = self.assignment;
