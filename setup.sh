@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# One command from a fresh Debian 12 machine to the course's pictures:
+# One command from a fresh Debian 12 machine to the course's pictures and grades:
 #   ./setup.sh            installs what is missing, builds into build/, renders every assignment
-#                         with the reference solution into out/
-#   ./setup.sh --no-demo  the same without the rendering (CI)
+#                         with the reference solution into out/, and grades the bundled sample
+#                         submissions (grader/samples/) into out/grades/, printing the score tables
+#   ./setup.sh --no-demo  the same without the rendering and grading (CI)
 # As root it installs the missing Debian packages itself; otherwise it prints the sudo line to run.
 set -Eeuo pipefail
 
@@ -32,11 +33,13 @@ begin() {
 # The compiler and build tools, the libraries the kit is built on, and what the tests use (a real
 # window under Xvfb driven by xdotool, screenshots and image comparison with ImageMagick, xwininfo
 # from x11-utils, bubblewrap for the grader's sandbox, unzip for .zip submissions and zip for their
-# tests).
+# tests, and Mesa's llvmpipe through EGL and OpenGL ES as the robustness suite's independent
+# rasterizer and the benchmark's comparison).
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libopencv-dev catch2 libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
   xvfb xauth xdotool imagemagick x11-utils bubblewrap unzip zip
+  libegl-mesa0 libgl1-mesa-dri libegl-dev libgles-dev
 )
 
 begin "checking the Debian packages"
@@ -99,6 +102,18 @@ render a2_reference a2.png
 render a2_reference a2_msaa.png --msaa
 
 echo
-echo "Done. The reference solution's pictures:"
+echo "The reference solution's pictures:"
 for line in "${written[@]}"; do echo "  $line"; done
-echo "Next: ./run_tests.sh runs every test; build/bin/a1 opens the A1 window (a / d rotate, Esc quits)."
+
+# The instructor's main job: grade the bundled sample submissions (grader/samples/<a>/: one
+# correct, one per classic mistake) against the hidden tests, resumably, and print the scores.
+for assignment in a0 a1 a2; do
+  begin "grading the sample submissions of $assignment (build/bin/grader batch $assignment grader/samples/$assignment --out out/grades/$assignment)"
+  build/bin/grader batch "$assignment" "grader/samples/$assignment" --out "out/grades/$assignment" --jobs "$jobs"
+done
+
+echo
+echo "Done. Each sample's results.json (Gradescope's format) and report.html are in out/grades/<a>/<sample>/,"
+echo "the gradebooks in out/grades/<a>/gradebook.csv."
+echo "Next: ./run_tests.sh runs every test; build/bin/a1 opens the A1 window (a / d rotate, Esc quits);"
+echo "build/bin/grader selftest a2 runs A2's public tests on the student's files in assignments/a2/."
