@@ -8,7 +8,12 @@
 
 namespace rst {
 
-int64_t exact::snap(double pixels) { return int64_t(std::nearbyint(pixels * double(unit))); }
+// Adding and subtracting 1.5 * 2^52 rounds a double below 2^51 in magnitude to an integer in the
+// current rounding mode (to nearest, ties to even), without a call into libm.
+int64_t exact::snap(double pixels) {
+  constexpr double round_constant = 6755399441055744.0;
+  return int64_t((pixels * double(unit) + round_constant) - round_constant);
+}
 
 namespace {
 

@@ -92,7 +92,8 @@ inline void make_edges(const snapped_triangle& t, edge (&e)[3]) {
   }
 }
 
-inline int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+// floor(a / unit): an arithmetic shift (C++20 defines it; GCC and Clang always did), no division.
+inline int64_t floor_units(int64_t a) { return a >> exact::subpixel_bits; }
 
 inline int clamp_to_int(int64_t v, int lo, int hi) { return int(std::clamp<int64_t>(v, lo, hi)); }
 
@@ -109,10 +110,10 @@ void for_each_block(const snapped_triangle& t, int32_t min_x, int32_t max_x, int
   const int64_t lo_x = std::min({t.x[0], t.x[1], t.x[2]}), hi_x = std::max({t.x[0], t.x[1], t.x[2]});
   const int64_t lo_y = std::min({t.y[0], t.y[1], t.y[2]}), hi_y = std::max({t.y[0], t.y[1], t.y[2]});
   // Pixel p can hold a covered sample when p * unit + [min, max] meets [lo, hi].
-  const int x0 = clamp_to_int(-floor_div(max_x - lo_x, exact::unit), 0, width);
-  const int x1 = clamp_to_int(floor_div(hi_x - min_x, exact::unit) + 1, 0, width);
-  const int y0 = clamp_to_int(-floor_div(max_y - lo_y, exact::unit), 0, height);
-  const int y1 = clamp_to_int(floor_div(hi_y - min_y, exact::unit) + 1, 0, height);
+  const int x0 = clamp_to_int(-floor_units(max_x - lo_x), 0, width);
+  const int x1 = clamp_to_int(floor_units(hi_x - min_x) + 1, 0, width);
+  const int y0 = clamp_to_int(-floor_units(max_y - lo_y), 0, height);
+  const int y1 = clamp_to_int(floor_units(hi_y - min_y) + 1, 0, height);
   for (int by = y0; by < y1; by += block) {
     const int by1 = std::min(by + block, y1);
     const int64_t Y = by * exact::unit + min_y, h = (by1 - 1 - by) * exact::unit + max_y - min_y;
@@ -152,17 +153,20 @@ void for_each_covered_span(const exact_triangle& t, int width, int height, Span&
           for (int y = y0; y < y1; ++y) span(y, x0, x1);
         },
         [&](int x0, int x1, int y0, int y1, const edge(&e)[3]) {
-          for (int y = y0; y < y1; ++y) {
-            const int64_t X = x0 * exact::unit + centre, Y = y * exact::unit + centre;
-            int64_t e0 = e[0].at(X, Y), e1 = e[1].at(X, Y), e2 = e[2].at(X, Y);
-            const int64_t s0 = e[0].a * exact::unit, s1 = e[1].a * exact::unit, s2 = e[2].a * exact::unit;
-            int begin = -1, x = x0;
-            for (; x < x1; ++x, e0 += s0, e1 += s1, e2 += s2) {
+          const int64_t X = x0 * exact::unit + centre, Y = y0 * exact::unit + centre;
+          int64_t r0 = e[0].at(X, Y), r1 = e[1].at(X, Y), r2 = e[2].at(X, Y);
+          const int64_t s0 = e[0].a * exact::unit, s1 = e[1].a * exact::unit, s2 = e[2].a * exact::unit;
+          const int64_t t0 = e[0].b * exact::unit, t1 = e[1].b * exact::unit, t2 = e[2].b * exact::unit;
+          for (int y = y0; y < y1; ++y, r0 += t0, r1 += t1, r2 += t2) {
+            // A row meets a convex triangle in one run: its first and last pixel, without branches.
+            int64_t e0 = r0, e1 = r1, e2 = r2;
+            int first = x1, last = x0 - 1;
+            for (int x = x0; x < x1; ++x, e0 += s0, e1 += s1, e2 += s2) {
               const bool in = (e0 | e1 | e2) >= 0;  // all three non-negative
-              if (in && begin < 0) begin = x;
-              if (!in && begin >= 0) break;  // a row meets a convex triangle in one run
+              first = std::min(first, in ? x : x1);
+              last = in ? x : last;
             }
-            if (begin >= 0) span(y, begin, x);
+            if (first <= last) span(y, first, last + 1);
           }
         });
 }

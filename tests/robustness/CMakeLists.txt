@@ -1,11 +1,48 @@
 # Hard cases of rasterization (label "robustness"); docs/robustness.md lists each case, the rule
 # that decides it and the figure measured here.
 #   robustness_coverage_tests   coverage by the exact core (framework/exact_raster.h)
+#   robustness/llvmpipe_oracle  the same coverage against Mesa's llvmpipe, pixel for pixel
+#   raster_bench                a benchmark command, not a test (docs/performance.md)
 add_executable(robustness_coverage_tests coverage_tests.cpp)
 target_include_directories(robustness_coverage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                              ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
 target_link_libraries(robustness_coverage_tests PRIVATE kit_framework kit_catch_main)
 catch_discover_tests(robustness_coverage_tests TEST_PREFIX "robustness/" PROPERTIES LABELS "robustness")
+
+# Mesa's llvmpipe through EGL's surfaceless platform and OpenGL ES 2 (Debian: libegl-mesa0,
+# libgl1-mesa-dri, libegl-dev, libgles-dev), for the oracle and the benchmark.
+# (CMake's FindOpenGL knows GLES2 only from 3.27: pkg-config finds both.)
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(KIT_EGL_GLES IMPORTED_TARGET egl glesv2)
+endif()
+if(KIT_EGL_GLES_FOUND)
+  add_library(kit_llvmpipe_renderer STATIC llvmpipe_renderer.cpp)
+  target_include_directories(kit_llvmpipe_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(kit_llvmpipe_renderer PUBLIC PkgConfig::KIT_EGL_GLES Eigen3::Eigen)
+
+  #   robustness_llvmpipe_oracle  coverage by the exact core against llvmpipe's, pixel for pixel
+  # Skipped (exit status 77) where EGL or llvmpipe cannot be opened at run time. Labelled no_asan:
+  # Mesa's driver allocates what it never frees (LeakSanitizer reports it at exit) and its
+  # LLVM-compiled code is not instrumented.
+  add_executable(robustness_llvmpipe_oracle llvmpipe_oracle.cpp)
+  target_link_libraries(robustness_llvmpipe_oracle PRIVATE kit_llvmpipe_renderer kit_framework)
+  add_test(NAME robustness/llvmpipe_oracle COMMAND robustness_llvmpipe_oracle)
+  set_tests_properties(robustness/llvmpipe_oracle PROPERTIES LABELS "robustness;no_asan" SKIP_RETURN_CODE 77)
+endif()
+
+add_executable(raster_bench raster_bench.cpp)
+target_include_directories(raster_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raster_bench PRIVATE kit_framework)
+if(KIT_EGL_GLES_FOUND)
+  target_link_libraries(raster_bench PRIVATE kit_llvmpipe_renderer)
+  target_compile_definitions(raster_bench PRIVATE KIT_HAVE_LLVMPIPE)
+else()
+  message(STATUS "EGL or OpenGL ES 2 not found: the llvmpipe oracle is skipped (Debian: libegl-dev libgles-dev)")
+  add_test(NAME robustness/llvmpipe_oracle
+           COMMAND ${CMAKE_COMMAND} -E echo "skipped: EGL or OpenGL ES 2 (pkg-config egl glesv2) was not found when configuring")
+  set_tests_properties(robustness/llvmpipe_oracle PROPERTIES LABELS "robustness;no_asan" SKIP_REGULAR_EXPRESSION "skipped")
+endif()
 
 #   robustness_pipeline_tests   beyond coverage: near-plane clipping, perspective-correct
 #                               interpolation, depth precision and ties, extreme projections and

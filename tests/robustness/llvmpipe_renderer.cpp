@@ -1,0 +1,176 @@
+#include "llvmpipe_renderer.h"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GLES2/gl2.h>
+
+#include <cstdlib>
+#include <cstring>
+
+namespace kit_test {
+
+namespace {
+
+const char* vertex_shader = R"(
+attribute vec2 position;
+void main() { gl_Position = vec4(position, 0.0, 1.0); }
+)";
+const char* fragment_shader = R"(
+precision mediump float;
+uniform vec4 colour;
+void main() { gl_FragColor = colour; }
+)";
+
+bool compile(GLuint shader, const char* source, std::string& why_not) {
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) why_not = "a shader did not compile";
+  return ok;
+}
+
+}  // namespace
+
+std::unique_ptr<llvmpipe_renderer> llvmpipe_renderer::open(int width, int height, int margin, std::string& why_not) {
+  setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
+  setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+  const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  if (!client_extensions || !std::strstr(client_extensions, "EGL_MESA_platform_surfaceless")) {
+    why_not = "EGL has no EGL_MESA_platform_surfaceless (Debian: libegl-mesa0)";
+    return nullptr;
+  }
+  auto get_platform_display =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (!get_platform_display) {
+    why_not = "EGL has no eglGetPlatformDisplayEXT";
+    return nullptr;
+  }
+  EGLDisplay display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  EGLint major = 0, minor = 0;
+  if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) {
+    why_not = "eglInitialize failed on the surfaceless platform (Debian: libegl-mesa0, libgl1-mesa-dri)";
+    return nullptr;
+  }
+  std::unique_ptr<llvmpipe_renderer> r(new llvmpipe_renderer);
+  r->display = display;
+  r->width = width;
+  r->height = height;
+  r->margin = margin;
+  const int fb_width = width + 2 * margin, fb_height = height + 2 * margin;
+  const EGLint context_attributes[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
+  EGLContext context = EGL_NO_CONTEXT;
+  if (eglBindAPI(EGL_OPENGL_ES_API))
+    context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attributes);
+  if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
+    why_not = "no OpenGL ES 2 context without a surface (EGL_KHR_no_config_context, EGL_KHR_surfaceless_context)";
+    return nullptr;
+  }
+  r->context = context;
+  const char* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  r->renderer = name ? name : "";
+  if (r->renderer.find("llvmpipe") == std::string::npos) {
+    why_not = "the renderer is '" + r->renderer + "', not llvmpipe";
+    return nullptr;
+  }
+
+  glGenTextures(1, &r->texture);
+  glBindTexture(GL_TEXTURE_2D, r->texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, fb_width, fb_height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glGenFramebuffers(1, &r->framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, r->framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, r->texture, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    why_not = "the framebuffer object is incomplete";
+    return nullptr;
+  }
+  const GLuint vs = glCreateShader(GL_VERTEX_SHADER), fs = glCreateShader(GL_FRAGMENT_SHADER);
+  if (!compile(vs, vertex_shader, why_not) || !compile(fs, fragment_shader, why_not)) return nullptr;
+  r->program = glCreateProgram();
+  glAttachShader(r->program, vs);
+  glAttachShader(r->program, fs);
+  glBindAttribLocation(r->program, 0, "position");
+  glLinkProgram(r->program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(r->program, GL_LINK_STATUS, &linked);
+  if (!linked) {
+    why_not = "the shader program did not link";
+    return nullptr;
+  }
+  glUseProgram(r->program);
+  r->colour_location = glGetUniformLocation(r->program, "colour");
+  glGenBuffers(1, &r->vertex_buffer);
+  glBindBuffer(GL_ARRAY_BUFFER, r->vertex_buffer);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glEnableVertexAttribArray(0);
+  glViewport(0, 0, fb_width, fb_height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_DITHER);
+  if (glGetError() != GL_NO_ERROR) {
+    why_not = "a GL error while setting up";
+    return nullptr;
+  }
+  return r;
+}
+
+llvmpipe_renderer::~llvmpipe_renderer() {
+  if (!display) return;
+  if (context) {
+    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(display, context);
+  }
+  eglTerminate(display);
+}
+
+void llvmpipe_renderer::upload(const std::vector<screen_triangle>& triangles) {
+  // Window point (margin + x, margin + height - y), in normalised device coordinates.
+  const double fb_width = width + 2 * margin, fb_height = height + 2 * margin;
+  std::vector<float> xy;
+  xy.reserve(triangles.size() * 6);
+  for (const screen_triangle& t : triangles)
+    for (const Eigen::Vector2d& p : t) {
+      xy.push_back(float(2.0 * (margin + p.x()) / fb_width - 1.0));
+      xy.push_back(float(2.0 * (margin + height - p.y()) / fb_height - 1.0));
+    }
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(xy.size() * sizeof(float)), xy.data(), GL_STATIC_DRAW);
+  vertex_count = int(triangles.size() * 3);
+}
+
+std::vector<int> llvmpipe_renderer::count_coverage(const std::vector<screen_triangle>& triangles) {
+  upload(triangles);
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glUniform4f(colour_location, 1.0f / 255.0f, 0, 0, 0);
+  glDrawArrays(GL_TRIANGLES, 0, vertex_count);
+  std::vector<unsigned char> rgba(size_t(width) * height * 4);
+  glReadPixels(margin, margin, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  std::vector<int> count(size_t(width) * height);
+  // Row r read holds the window y in [margin + r, margin + r + 1), which is the kit's row
+  // height - 1 - r.
+  for (int r = 0; r < height; ++r)
+    for (int x = 0; x < width; ++x) count[size_t(height - 1 - r) * width + x] = rgba[(size_t(r) * width + x) * 4];
+  return count;
+}
+
+bench_time llvmpipe_renderer::time_draw(const std::vector<screen_triangle>& triangles, int runs) {
+  upload(triangles);
+  glDisable(GL_BLEND);
+  glUniform4f(colour_location, 1.0f, 0.5f, 0.25f, 1.0f);
+  std::vector<bench_time> times;
+  for (int i = 0; i <= runs; ++i) {
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    const bench_stopwatch watch;
+    glDrawArrays(GL_TRIANGLES, 0, vertex_count);
+    glFinish();
+    if (i > 0) times.push_back(watch.elapsed());  // run 0 warms up (the shader variant is compiled then)
+  }
+  return median(times);
+}
+
+}  // namespace kit_test
