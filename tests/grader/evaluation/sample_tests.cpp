@@ -27,10 +27,12 @@ const std::vector<expectation>& expectations() {
       {"a1", "transposed_rotation", "transposed_rotation", "a1t1-.*|a1-render-(20|minus-35|150|camera)"},
       {"a2", "correct", "", ""},
       {"a2", "depth_reversed", "depth_reversed", "a2t2-depth-.*|a2t2-course-scene"},
-      {"a2", "one_winding", "clockwise_rejected", "a2t1-(cw|subpixel|shared-edges)"},
+      {"a2", "one_winding", "clockwise_rejected", "a2t1-(cw|cw-edges|subpixel|shared-edges|shared-edge-centres)"},
       {"a2", "half_pixel_off", "half_pixel_off",
-       "a2t2-(small|clockwise|thin|offscreen|image-size|pixel-centres|integer-vertices|course-scene|depth-.*)"},
-      {"a2", "black_edges", "msaa_black_edges", "a2t3-(shared-edge|overlap|intersecting|scene)"},
+       "a2t2-(small|clockwise|clockwise-small|thin|offscreen|partly-offscreen|image-size|pixel-centres|"
+       "integer-vertices|interpolated-depth|course-scene|depth-.*)"},
+      {"a2", "black_edges", "msaa_black_edges",
+       "a2t3-(shared-edge|overlap|intersecting|scene|rectangle-seam|crossing-red-first|crossing-blue-first)"},
   };
   return e;
 }
