@@ -18,8 +18,8 @@ std::string cell(double value) { return std::isinf(value) ? "none" : fmt::format
 }  // namespace
 
 int main() {
-  const std::vector<std::pair<double, double>> planes{{0.1, 50},  {1e-3, 1}, {1e-3, 1e3}, {1e-3, 1e5},
-                                                      {1e-2, 1e5}, {0.1, 1e5}, {1, 1e5},   {10, 1e5}};
+  const std::vector<std::pair<double, double>> planes{{0.1, 50},   {1e-3, 1},  {1e-3, 1e3}, {1e-3, 1e5},
+                                                      {1e-2, 1e5}, {0.1, 1e5}, {1, 1e5},    {10, 1e5}};
   const std::vector<double> distances{1e-2, 1e-1, 1, 10, 100, 1e3, 1e4, 1e5};
 
   fmt::print("Smallest separable distance (measured; the first-order estimate in brackets) at distance d:\n\n");

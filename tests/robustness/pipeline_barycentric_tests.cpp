@@ -8,8 +8,8 @@
 //
 // The test points must lie exactly on the edges: vertex coordinates are multiples of a power of
 // two, small enough that the points a + k/16 (b - a) are floats (checked).
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -43,8 +43,7 @@ void check_point(const triangle_case& t, const Eigen::Vector2d& p, int zero_coor
   if (sum_error > tolerance || range_error > tolerance ||
       (zero_coordinate >= 0 && std::abs(c[zero_coordinate]) > tolerance) ||
       (one_coordinate >= 0 && std::abs(c[one_coordinate] - 1) > tolerance)) {
-    INFO(t.name << ": at (" << p.x() << ", " << p.y() << ") got (" << alpha << ", " << beta << ", " << gamma
-                << ")");
+    INFO(t.name << ": at (" << p.x() << ", " << p.y() << ") got (" << alpha << ", " << beta << ", " << gamma << ")");
     CHECK(sum_error <= tolerance);
     CHECK(range_error <= tolerance);
   }
@@ -94,34 +93,43 @@ TEST_CASE("barycentric coordinates at vertices and on edges, for ordinary and th
 
 TEST_CASE("barycentric coordinates inside thin triangles match the exact ones within the tolerance", "[barycentric]") {
   // Random float points inside (or, after rounding to float, a hair outside) triangles of aspect
-  // 1e-2 to 1e-6; the oracle evaluates the same formula in long double (64-bit mantissa) for the
-  // float point itself, so the rounding of the point does not count against the function.
+  // 1e-2 to 1e-6 (the rounded vertices may change the aspect a little, not the point of the test); the oracle evaluates
+  // the same formula in long double (64-bit mantissa) for the float point itself, so the rounding of the point does not
+  // count against the function.
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> unit(0, 1);
   double worst = 0, worst_sum = 0;
-  for (double aspect : {1e-2, 1e-4, 1e-6}) {
-    const Eigen::Vector3f v[3] = {{3, 5, 0}, {803, 5 + float(800 * aspect), 0}, {411, 5 + float(1000 * aspect), 0}};
-    for (int n = 0; n < 2000; ++n) {
-      double s = unit(rng), t = unit(rng);
-      if (s + t > 1) s = 1 - s, t = 1 - t;
-      const Eigen::Vector2d a = v[0].head<2>().cast<double>(), b = v[1].head<2>().cast<double>(),
-                            c = v[2].head<2>().cast<double>();
-      const Eigen::Vector2f p = (a + s * (b - a) + t * (c - a)).cast<float>();
-      using ld = long double;
-      auto cross = [](ld ax, ld ay, ld bx, ld by) { return ax * by - ay * bx; };
-      const ld area = cross(ld(v[1].x()) - v[0].x(), ld(v[1].y()) - v[0].y(), ld(v[2].x()) - v[0].x(),
-                            ld(v[2].y()) - v[0].y());
-      const ld exact_alpha = cross(ld(v[1].x()) - p.x(), ld(v[1].y()) - p.y(), ld(v[2].x()) - p.x(),
-                                   ld(v[2].y()) - p.y()) / area;
-      const ld exact_beta = cross(ld(v[2].x()) - p.x(), ld(v[2].y()) - p.y(), ld(v[0].x()) - p.x(),
-                                  ld(v[0].y()) - p.y()) / area;
-      const auto [alpha, beta, gamma] = computeBarycentric2D(p.x(), p.y(), v);
-      const double e = double(std::max({std::abs(alpha - exact_alpha), std::abs(beta - exact_beta),
-                                        std::abs(gamma - (1 - exact_alpha - exact_beta))}));
-      worst = std::max(worst, e);
-      worst_sum = std::max(worst_sum, std::abs(double(alpha) + beta + gamma - 1));
+  // Along x, and sloped at 37 degrees: there the edge-function products are 1e4 times the area
+  // for aspect 1e-4, so float arithmetic would lose four digits.
+  const double c37 = std::cos(37 * M_PI / 180), s37 = std::sin(37 * M_PI / 180);
+  for (double aspect : {1e-2, 1e-4, 1e-6})
+    for (bool sloped : {false, true}) {
+      auto place = [&](double along, double across) -> Eigen::Vector3f {
+        if (!sloped) return Eigen::Vector3f(float(3 + along), float(5 + across), 0);
+        return Eigen::Vector3f(float(3 + along * c37 - across * s37), float(5 + along * s37 + across * c37), 0);
+      };
+      const Eigen::Vector3f v[3] = {place(0, 0), place(800, 800 * aspect), place(408, 1000 * aspect)};
+      for (int n = 0; n < 1000; ++n) {
+        double s = unit(rng), t = unit(rng);
+        if (s + t > 1) s = 1 - s, t = 1 - t;
+        const Eigen::Vector2d a = v[0].head<2>().cast<double>(), b = v[1].head<2>().cast<double>(),
+                              c = v[2].head<2>().cast<double>();
+        const Eigen::Vector2f p = (a + s * (b - a) + t * (c - a)).cast<float>();
+        using ld = long double;
+        auto cross = [](ld ax, ld ay, ld bx, ld by) { return ax * by - ay * bx; };
+        const ld area =
+            cross(ld(v[1].x()) - v[0].x(), ld(v[1].y()) - v[0].y(), ld(v[2].x()) - v[0].x(), ld(v[2].y()) - v[0].y());
+        const ld exact_alpha =
+            cross(ld(v[1].x()) - p.x(), ld(v[1].y()) - p.y(), ld(v[2].x()) - p.x(), ld(v[2].y()) - p.y()) / area;
+        const ld exact_beta =
+            cross(ld(v[2].x()) - p.x(), ld(v[2].y()) - p.y(), ld(v[0].x()) - p.x(), ld(v[0].y()) - p.y()) / area;
+        const auto [alpha, beta, gamma] = computeBarycentric2D(p.x(), p.y(), v);
+        const double e = double(std::max({std::abs(alpha - exact_alpha), std::abs(beta - exact_beta),
+                                          std::abs(gamma - (1 - exact_alpha - exact_beta))}));
+        worst = std::max(worst, e);
+        worst_sum = std::max(worst_sum, std::abs(double(alpha) + beta + gamma - 1));
+      }
     }
-  }
   INFO("6000 points; largest error against the exact coordinates " << worst << ", largest |sum - 1| " << worst_sum
                                                                    << " (tolerance " << tolerance << ")");
   CHECK(worst <= tolerance);

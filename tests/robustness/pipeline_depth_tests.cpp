@@ -51,9 +51,8 @@ TEST_CASE("depth: surfaces a stated distance apart keep their order in either dr
   // Each separation is at least 4 times the smallest separable distance the depth_precision
   // command measures there (about 2^-24 d^2 / zNear).
   const depth_case cases[] = {
-      {0.1, 50, 1, 1e-5},       {0.1, 50, 10, 1e-3},   {0.1, 50, 45, 0.02},      {1e-3, 1e5, 0.01, 1e-7},
-      {1e-3, 1e5, 1, 1e-3},     {1e-3, 1e5, 100, 10},  {1e-3, 1e5, 1000, 500},   {1, 1e5, 1e4, 100},
-      {10, 1e5, 1e5, 2000},     {1e-3, 1, 0.5, 1e-4},
+      {0.1, 50, 1, 1e-5},   {0.1, 50, 10, 1e-3},    {0.1, 50, 45, 0.02}, {1e-3, 1e5, 0.01, 1e-7}, {1e-3, 1e5, 1, 1e-3},
+      {1e-3, 1e5, 100, 10}, {1e-3, 1e5, 1000, 500}, {1, 1e5, 1e4, 100},  {10, 1e5, 1e5, 2000},    {1e-3, 1, 0.5, 1e-4},
   };
   for (const depth_case& c : cases) {
     const camera cam{45, 1, c.z_near, c.z_far, 8, 8};
@@ -70,10 +69,10 @@ TEST_CASE("depth: below the smallest separable distance the order is lost and th
   // Stated limits (each separation at most a tenth of the measured smallest separable distance):
   // the two walls get the same depth on most pixels, so the farther one, drawn first, stays there.
   const depth_case cases[] = {
-      {0.1, 50, 45, 1e-4},       // the course's planes, near the far plane
-      {1e-3, 1e5, 100, 0.01},    // zNear = 1e-3: 1 cm at 100 m is not resolved
-      {1e-3, 1e5, 1000, 1},      //               nor 1 m at 1 km
-      {1e-3, 1e5, 1e5, 5e4},     // beyond the far plane every depth rounds to 1
+      {0.1, 50, 45, 1e-4},     // the course's planes, near the far plane
+      {1e-3, 1e5, 100, 0.01},  // zNear = 1e-3: 1 cm at 100 m is not resolved
+      {1e-3, 1e5, 1000, 1},    //               nor 1 m at 1 km
+      {1e-3, 1e5, 1e5, 5e4},   // beyond the far plane every depth rounds to 1
   };
   for (const depth_case& c : cases) {
     const camera cam{45, 1, c.z_near, c.z_far, 8, 8};
@@ -121,7 +120,8 @@ TEST_CASE("depth: the depth_precision figures hold for rendered walls", "[depth]
   CHECK(worst_ratio <= 4);
 }
 
-TEST_CASE("depth: coplanar overlapping triangles draw deterministically, ties to the first drawn", "[depth][coplanar]") {
+TEST_CASE("depth: coplanar overlapping triangles draw deterministically, ties to the first drawn",
+          "[depth][coplanar]") {
   // The rule: a fragment replaces the stored one only if its interpolated depth is strictly
   // less. Coplanar triangles have the same depth up to rounding of the interpolation, so at each
   // pixel the winner is the triangle whose interpolated float depth is smaller, and on an exact

@@ -2,8 +2,8 @@
 // the near plane only; docs/conventions.md). The correct answer: only the part of the triangle
 // with z_view <= -zNear is drawn, as one convex polygon; no vertex with w >= -zNear (at or behind
 // the camera plane, or between it and the near plane) reaches the divide and the viewport.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <random>
 
 #include "clip.h"
@@ -75,7 +75,8 @@ TEST_CASE("near-plane clipping gives the visible convex polygon, vertex by verte
         got.push_back(v.view_pos.cast<double>());
         worst_w = std::max(worst_w, v.position.w() / z_near);
       }
-      const auto in_front = std::count_if(view.begin(), view.end(), [&](const Eigen::Vector3d& p) { return p.z() < -z_near; });
+      const auto in_front =
+          std::count_if(view.begin(), view.end(), [&](const Eigen::Vector3d& p) { return p.z() < -z_near; });
       crossing += in_front == 1 || in_front == 2;
       const double error = polygon_distance(got, expected) / z_near;
       worst_error = std::max(worst_error, error);
@@ -193,7 +194,8 @@ void check_clipped_render(const camera& cam, const std::vector<Eigen::Vector3d>&
 
 }  // namespace
 
-TEST_CASE("a floor reaching behind the camera renders as its visible part with the right depth", "[clip][near][pipeline]") {
+TEST_CASE("a floor reaching behind the camera renders as its visible part with the right depth",
+          "[clip][near][pipeline]") {
   // A quad on the plane y = -1 from z = +5 (behind the camera) to z = -20, split into a triangle
   // with two vertices behind the camera (visible part: a triangle) and one with one vertex behind
   // (a quadrilateral, drawn as 2 triangles): 3 triangles rasterized.
@@ -217,8 +219,8 @@ TEST_CASE("triangles touching the camera plane render without error, as their vi
   const Eigen::Vector3d a(-1, -1, -4), b(1, -1, -4);
   SECTION("a vertex at the eye: the triangle is seen edge-on and covers no pixel") {
     rst::rasterizer r(cam.width, cam.height);
-    REQUIRE_NOTHROW(kit_robustness::draw_view_space(r, cam, {a.cast<float>(), b.cast<float>(), {0, 0, 0}},
-                                                    {{0, 1, 2}}, {white, white, white}));
+    REQUIRE_NOTHROW(kit_robustness::draw_view_space(r, cam, {a.cast<float>(), b.cast<float>(), {0, 0, 0}}, {{0, 1, 2}},
+                                                    {white, white, white}));
     INFO(kit_test::ascii(r));
     for (const auto& c : r.frame_buffer()) REQUIRE(c.isZero());
   }

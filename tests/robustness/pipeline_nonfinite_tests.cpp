@@ -95,11 +95,10 @@ TEST_CASE("non-finite: draw_screen_triangles rejects NaN, infinite and w = 0 ver
   }
 }
 
-TEST_CASE("non-finite: NaN and infinite positions are rejected by load_positions and nothing is drawn",
-          "[nonfinite]") {
+TEST_CASE("non-finite: NaN and infinite positions are rejected by load_positions and nothing is drawn", "[nonfinite]") {
   rst::rasterizer r(16, 16);
-  for (const Eigen::Vector3f& p : {Eigen::Vector3f(kNaN, 0, 0), Eigen::Vector3f(0, -kInf, 0),
-                                   Eigen::Vector3f(0, 0, kInf)}) {
+  for (const Eigen::Vector3f& p :
+       {Eigen::Vector3f(kNaN, 0, 0), Eigen::Vector3f(0, -kInf, 0), Eigen::Vector3f(0, 0, kInf)}) {
     CHECK_THROWS_WITH(kit_test::draw_screen(r, {{1, 1, 0.5f}, {14, 2, 0.5f}, p}, {{0, 1, 2}}, {white, white, white}),
                       Catch::Contains("position 2"));
     CHECK(nothing_drawn(r));

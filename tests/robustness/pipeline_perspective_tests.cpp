@@ -23,8 +23,7 @@ screen_vertex to_screen(const Eigen::Matrix4f& projection, const Eigen::Vector3f
 
 }  // namespace
 
-TEST_CASE("perspective: half-way on screen between w = 1 and w = 3 the attribute is 0.25, not 0.5",
-          "[perspective]") {
+TEST_CASE("perspective: half-way on screen between w = 1 and w = 3 the attribute is 0.25, not 0.5", "[perspective]") {
   // On the span from vertex 0 (w0, attribute 0) to vertex 1 (w1, attribute 1) at screen fraction s,
   // A / w is affine in s: A(s) = (s / w1) / ((1 - s) / w0 + s / w1), = s / (3 - 2 s) for w0 = 1, w1 = 3.
   for (float sign : {1.0f, -1.0f}) {  // the kit's w is negative in front of the camera
@@ -39,7 +38,7 @@ TEST_CASE("perspective: half-way on screen between w = 1 and w = 3 the attribute
   SECTION("vector attributes use the same weights; equal w gives the screen weights back") {
     const float w[3] = {-1, -3, -2};
     const Eigen::Vector3f got = rst::interpolate_perspective(0.5f, 0.5f, 0.0f, Eigen::Vector3f(0, 0, 0),
-                                                              Eigen::Vector3f(1, 2, 4), Eigen::Vector3f(9, 9, 9), w);
+                                                             Eigen::Vector3f(1, 2, 4), Eigen::Vector3f(9, 9, 9), w);
     CHECK((got - Eigen::Vector3f(0.25f, 0.5f, 1)).norm() <= 1e-6f);
     const float same[3] = {-2, -2, -2};
     const auto k = rst::perspective_weights(0.2f, 0.3f, 0.5f, same);

@@ -43,8 +43,8 @@ TEST_CASE("projection: fov 1 and 179 degrees and aspect 1:100 and 100:1 put ever
               worst_depth = std::max(worst_depth, ez);
               if (exy > 1e-5 || ez > 1e-5) {
                 INFO("fov " << fov << ", aspect " << aspect << ", zNear " << z_near << ", zFar " << z_far << ": ("
-                            << view.transpose() << ") expected NDC (" << u << ", " << v << "), got (" << ndc.x()
-                            << ", " << ndc.y() << "); depth error " << ez);
+                            << view.transpose() << ") expected NDC (" << u << ", " << v << "), got (" << ndc.x() << ", "
+                            << ndc.y() << "); depth error " << ez);
                 CHECK(exy <= 1e-5);
                 CHECK(ez <= 1e-5);
               }
@@ -55,8 +55,9 @@ TEST_CASE("projection: fov 1 and 179 degrees and aspect 1:100 and 100:1 put ever
   CHECK(worst_depth <= 1e-5);
 }
 
-TEST_CASE("projection: a triangle rendered with fov 1 or 179 degrees and aspect 100:1 or 1:100 covers the expected pixels",
-          "[projection][pipeline]") {
+TEST_CASE(
+    "projection: a triangle rendered with fov 1 or 179 degrees and aspect 100:1 or 1:100 covers the expected pixels",
+    "[projection][pipeline]") {
   const Eigen::Vector3f white(255, 255, 255);
   struct view_case {
     double fov, aspect;
@@ -77,7 +78,8 @@ TEST_CASE("projection: a triangle rendered with fov 1 or 179 degrees and aspect 
     kit_robustness::draw_view_space(r, cam, {view[0].cast<float>(), view[1].cast<float>(), view[2].cast<float>()},
                                     {{0, 1, 2}}, {white, white, white});
     const auto coverage = kit_robustness::compare_coverage(r, kit_robustness::project_polygon(view, cam), 1e-2);
-    INFO("fov " << c.fov << ", aspect " << c.aspect << "\nexpected:\n" << coverage.expected_ascii << "got:\n"
+    INFO("fov " << c.fov << ", aspect " << c.aspect << "\nexpected:\n"
+                << coverage.expected_ascii << "got:\n"
                 << kit_test::ascii(r));
     CHECK(coverage.checked > c.width * c.height / 2);
     CHECK(coverage.wrong == 0);

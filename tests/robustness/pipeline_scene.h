@@ -84,6 +84,8 @@ inline coverage_check compare_coverage(const rst::rasterizer& r, const std::vect
 // (docs/conventions.md): NDC z = (n + f) / (n - f) - 2 n f / ((n - f) z) with n = -zNear,
 // f = -zFar, z = -d, and depth = (1 - NDC z) / 2, which simplifies to
 // zFar (d - zNear) / (d (zFar - zNear)).
-inline double exact_depth(double d, double z_near, double z_far) { return z_far * (d - z_near) / (d * (z_far - z_near)); }
+inline double exact_depth(double d, double z_near, double z_far) {
+  return z_far * (d - z_near) / (d * (z_far - z_near));
+}
 
 }  // namespace kit_robustness
