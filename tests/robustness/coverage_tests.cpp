@@ -34,6 +34,47 @@ void check_counts(const overdraw& o, Expected&& expected) {
 
 bool in_range(int v, int lo, int hi) { return v >= lo && v <= hi; }
 
+// The square [lo, hi]^2 split along its diagonal, which runs along y = x through pixel centres:
+// every pixel of a 64 x 48 image covered once, the diagonal's pixels by the lower-right triangle
+// (the diagonal is its left edge).
+void check_split_square(double lo, double hi) {
+  overdraw lower(64, 48), both(64, 48);
+  const Vector2d a(lo, lo), b(hi, hi), right(hi, lo), left(lo, hi);
+  lower.draw(a, right, b);
+  both.draw(a, right, b);
+  both.draw(a, b, left);
+  CHECK(both.count_not(1) == 0);
+  int wrong = 0;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) wrong += lower.at(x, y) != (x >= y ? 1 : 0);
+  INFO("the lower-right triangle, top row first:\n" << lower.ascii());
+  CHECK(wrong == 0);
+}
+
+// 200 random triangles, vertices from pick(rng): coverage of a 32 x 32 image against the
+// geometry for every pixel whose centre is farther than 0.01 pixel from an edge (snapping moves an
+// edge by less than 1/256 pixel).
+template <class Pick>
+void check_against_geometry(std::mt19937& rng, Pick&& pick) {
+  int wrong = 0, compared = 0;
+  for (int n = 0; n < 200; ++n) {
+    const kit_test::screen_triangle t = pick(rng);
+    overdraw o(32, 32);
+    o.draw(t[0], t[1], t[2]);
+    const std::vector<Vector2d> polygon(t.begin(), t.end());
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x) {
+        const double margin = kit_test::signed_margin(polygon, {x + 0.5, y + 0.5});
+        if (std::abs(margin) < 0.01) continue;
+        ++compared;
+        wrong += o.at(x, y) != (margin > 0 ? 1 : 0);
+      }
+  }
+  INFO(compared << " pixels compared");
+  CHECK(compared > 10000);
+  CHECK(wrong == 0);
+}
+
 }  // namespace
 
 TEST_CASE("a quad whose edges run through pixel centres: left and top edges in, right and bottom out",
@@ -196,37 +237,13 @@ TEST_CASE("collinear and repeated vertices draw nothing, even on pixel centres",
 
 TEST_CASE("triangles 1e5 pixels large: coverage inside the image is exact, nothing overflows", "[robustness][large]") {
   SECTION("a quad 2e5 pixels wide split along the diagonal y = x through the centres") {
-    overdraw lower(64, 48), both(64, 48);
-    const Vector2d a(-99999.5, -99999.5), b(100000.5, 100000.5);
-    lower.draw(a, {100000.5, -99999.5}, b);
-    both.draw(a, {100000.5, -99999.5}, b);
-    both.draw(a, b, {-99999.5, 100000.5});
-    CHECK(both.count_not(1) == 0);
-    for (int y = 0; y < 48; ++y)
-      for (int x = 0; x < 64; ++x) {
-        INFO("pixel (" << x << ", " << y << ")");
-        CHECK(lower.at(x, y) == (x >= y ? 1 : 0));  // the diagonal is its left edge
-      }
+    check_split_square(-99999.5, 100000.5);
   }
   SECTION("random triangles with vertices up to 1e5 pixels away agree with the geometry") {
     std::mt19937 rng(7);
-    int wrong = 0, compared = 0;
-    for (int n = 0; n < 200; ++n) {
-      const auto t = kit_test::random_triangle(-1e5, 1e5, kit_test::grid_vertices::anywhere, rng);
-      overdraw o(32, 32);
-      o.draw(t[0], t[1], t[2]);
-      const std::vector<Vector2d> polygon(t.begin(), t.end());
-      for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 32; ++x) {
-          const double margin = kit_test::signed_margin(polygon, {x + 0.5, y + 0.5});
-          if (std::abs(margin) < 0.01) continue;  // snapping moves an edge by less than 1/256 pixel
-          ++compared;
-          wrong += o.at(x, y) != (margin > 0 ? 1 : 0);
-        }
-    }
-    INFO(compared << " pixels compared");
-    CHECK(compared > 10000);
-    CHECK(wrong == 0);
+    check_against_geometry(rng, [](std::mt19937& r) {
+      return kit_test::random_triangle(-1e5, 1e5, kit_test::grid_vertices::anywhere, r);
+    });
   }
 }
 
@@ -234,17 +251,7 @@ TEST_CASE("triangles beyond the guard band are clipped to it: exact inside the i
           "[robustness][large][clip]") {
   REQUIRE(rst::exact::guard_band < 1e7);
   SECTION("a quad 2e8 pixels wide split along the diagonal y = x through the centres") {
-    overdraw lower(64, 48), both(64, 48);
-    const Vector2d a(-1e8, -1e8), b(1e8, 1e8);
-    lower.draw(a, {1e8, -1e8}, b);
-    both.draw(a, {1e8, -1e8}, b);
-    both.draw(a, b, {-1e8, 1e8});
-    CHECK(both.count_not(1) == 0);
-    int wrong = 0;
-    for (int y = 0; y < 48; ++y)
-      for (int x = 0; x < 64; ++x) wrong += lower.at(x, y) != (x >= y ? 1 : 0);
-    INFO(lower.ascii());
-    CHECK(wrong == 0);
+    check_split_square(-1e8, 1e8);
   }
   SECTION("a fan of far triangles around a vertex in the image covers every pixel once") {
     std::mt19937 rng(11);
@@ -264,24 +271,11 @@ TEST_CASE("triangles beyond the guard band are clipped to it: exact inside the i
   }
   SECTION("random triangles with vertices up to 1e9 pixels away agree with the geometry") {
     std::mt19937 rng(13);
-    int wrong = 0, compared = 0;
-    for (int n = 0; n < 200; ++n) {
-      auto t = kit_test::random_triangle(-1e9, 1e9, kit_test::grid_vertices::anywhere, rng);
+    check_against_geometry(rng, [](std::mt19937& r) {
+      auto t = kit_test::random_triangle(-1e9, 1e9, kit_test::grid_vertices::anywhere, r);
       t[0] = {std::fmod(t[0].x(), 40.0), std::fmod(t[0].y(), 40.0)};  // one vertex near the image
-      overdraw o(32, 32);
-      o.draw(t[0], t[1], t[2]);
-      const std::vector<Vector2d> polygon(t.begin(), t.end());
-      for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 32; ++x) {
-          const double margin = kit_test::signed_margin(polygon, {x + 0.5, y + 0.5});
-          if (std::abs(margin) < 0.01) continue;
-          ++compared;
-          wrong += o.at(x, y) != (margin > 0 ? 1 : 0);
-        }
-    }
-    INFO(compared << " pixels compared");
-    CHECK(compared > 10000);
-    CHECK(wrong == 0);
+      return t;
+    });
   }
 }
 
