@@ -1,10 +1,11 @@
 # Build helpers shared by every assignment.
 #
 # An assignment is a set of task files (one per task, the only files a student edits) plus an app
-# and public tests. Every task file exists twice with the same name and declarations: the stub in
-# assignments/<a>/ and the solution in reference/<a>/. Each program is built once per variant:
-#   <a>, <a>_tests                      from the student's files
-#   <a>_reference, <a>_tests_reference  from reference/ (instructor repository only)
+# (its public tests are grader test files). Every task file exists twice with the same name and
+# declarations: the stub in assignments/<a>/ and the solution in reference/<a>/. Each program is
+# built once per variant:
+#   <a>             from the student's files
+#   <a>_reference   from reference/ (instructor repository only)
 # Upstream assignments' task files come from the same variant, so A2's app draws with the
 # student's own A1 projection, and A2's reference with A1's reference.
 
@@ -48,12 +49,13 @@ function(kit_include_dirs assignment out)
   set(${out} ${result} PARENT_SCOPE)
 endfunction()
 
-# kit_assignment(<name> TASKS <files...> [UPSTREAM <assignments...>] [APP <main.cpp>]
-#                [TESTS <test files...>] [FILLS_TRIANGLES])
+# kit_assignment(<name> TASKS <files...> [UPSTREAM <assignments...>] [APP <main.cpp>] [FILLS_TRIANGLES])
+# The public tests are not programs of the build: they are the grader's test files marked
+# "visible" (grader/tests/<name>/), run with `build/bin/grader selftest <name>`.
 # FILLS_TRIANGLES: the assignment's tasks define rst::rasterizer::rasterize_triangle*; without it
 # (and without an upstream that does) the app links framework/fill_not_linked.cpp instead.
 function(kit_assignment name)
-  cmake_parse_arguments(ARG "FILLS_TRIANGLES" "APP" "TASKS;UPSTREAM;TESTS" ${ARGN})
+  cmake_parse_arguments(ARG "FILLS_TRIANGLES" "APP" "TASKS;UPSTREAM" ${ARGN})
   set_property(GLOBAL APPEND PROPERTY KIT_ASSIGNMENTS ${name})
   set_property(GLOBAL PROPERTY KIT_${name}_TASKS ${ARG_TASKS})
   set_property(GLOBAL PROPERTY KIT_${name}_UPSTREAM ${ARG_UPSTREAM})
@@ -89,18 +91,6 @@ function(kit_assignment name)
     if(ARG_APP)
       add_executable(${name}${suffix} ${ARG_APP})
       target_link_libraries(${name}${suffix} PRIVATE ${objects} kit_framework)
-    endif()
-    if(ARG_TESTS)
-      add_executable(${name}_tests${suffix} ${ARG_TESTS})
-      target_link_libraries(${name}_tests${suffix} PRIVATE ${objects} kit_framework kit_catch_main)
-      if(variant STREQUAL "reference")
-        add_test(NAME ${name}_public_tests_pass_on_reference COMMAND ${name}_tests${suffix})
-        set_tests_properties(${name}_public_tests_pass_on_reference PROPERTIES LABELS "reference")
-      elseif(NOT KIT_HAS_REFERENCE)
-        # The student kit: the self-test runs the public tests against the student's files.
-        add_test(NAME ${name}_public_tests COMMAND ${name}_tests)
-        set_tests_properties(${name}_public_tests PROPERTIES LABELS "student")
-      endif()
     endif()
   endforeach()
 endfunction()

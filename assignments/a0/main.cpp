@@ -2,8 +2,8 @@
 // the 3x3 box filter (A0T7): a generated test pattern before and after blurring, side by side.
 //   a0              prints the results, writes a0.png
 //   a0 out.png      writes out.png instead
-// The printed numbers are compared with the handout's "Expected output"; the tests in a0_tests
-// check more cases. Each task is run on its own: one that throws or returns the wrong size is
+// The printed numbers are compared with the handout's "Expected output"; `grader selftest a0`
+// runs the public tests. Each task is run on its own: one that throws or returns the wrong size is
 // reported and the others still print.
 #include <fmt/format.h>
 

@@ -1,6 +1,7 @@
 # The apps as students run them: every app and its reference build from the command line (also
-# under the ASan/UBSan build, which proves they run without undefined behaviour), the public tests
-# against the untouched stubs, the real window under Xvfb, and the handout images.
+# under the ASan/UBSan build, which proves they run without undefined behaviour), the real window
+# under Xvfb, and the handout images. (That every public test fails on the stubs and passes on the
+# reference is tests/grader/cli's "selftest" test: the public tests are grader test files.)
 # Labels: "apps" on all; "window" on the tests that need an X server and Qt (run_tests.sh leaves
 # those out of the sanitizer build).
 
@@ -70,16 +71,6 @@ if(TARGET a2_reference)
   kit_reference_draws(a2_reference a2)
   kit_reference_draws(a2_reference a2_msaa --msaa)
 endif()
-
-# Every public test fails against the untouched stubs (that it passes on the reference is
-# <a>_public_tests_pass_on_reference, from framework/kit.cmake).
-foreach(assignment a0 a1 a2)
-  if(TARGET ${assignment}_tests)
-    add_test(NAME apps.${assignment}_public_tests_fail_on_stubs
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stubs_fail.sh $<TARGET_FILE:${assignment}_tests>)
-    set_tests_properties(apps.${assignment}_public_tests_fail_on_stubs PROPERTIES LABELS "apps" TIMEOUT 600)
-  endif()
-endforeach()
 
 # The real window under a private Xvfb: keys a, d, Escape.
 foreach(app a1 a2)
