@@ -8,13 +8,6 @@
 
 namespace rst {
 
-// Adding and subtracting 1.5 * 2^52 rounds a double below 2^51 in magnitude to an integer in the
-// current rounding mode (to nearest, ties to even), without a call into libm.
-int64_t exact::snap(double pixels) {
-  constexpr double round_constant = 6755399441055744.0;
-  return int64_t((pixels * double(unit) + round_constant) - round_constant);
-}
-
 namespace {
 
 struct point {
@@ -26,7 +19,7 @@ struct point {
 // (3). A crossing is always computed from the original edge's end points taken in a fixed order,
 // so two triangles sharing an edge get the same new vertices on it and stay watertight.
 class guard_band_clipper {
-public:
+ public:
   explicit guard_band_clipper(const point (&v)[3]) {
     for (int k = 0; k < 3; ++k) {
       original[k][0] = v[k];
@@ -44,7 +37,7 @@ public:
   int n = 0;
   point poly[9];
 
-private:
+ private:
   static double coord(const point& p, int axis) { return axis == 0 ? p.x : p.y; }
   static bool inside(const point& p, int axis, double side) {
     return side < 0 ? coord(p, axis) >= side : coord(p, axis) <= side;
@@ -79,31 +72,15 @@ private:
   int on[9];
 };
 
-int64_t orientation(const int64_t (&x)[3], const int64_t (&y)[3]) {
-  return (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
-}
-
 }  // namespace
 
-exact_triangle::exact_triangle(const Eigen::Vector3f* v)
-    : exact_triangle(v[0].head<2>().cast<double>(), v[1].head<2>().cast<double>(), v[2].head<2>().cast<double>()) {}
-
-exact_triangle::exact_triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+void exact_triangle::clip_or_reject(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
   const Eigen::Vector2d* v[3] = {&a, &b, &c};
-  bool in_band = true;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 3; ++k)
     if (!v[k]->allFinite())
       throw std::invalid_argument(
           fmt::format("exact_triangle: vertex {} is ({}, {}); NaN and infinite coordinates cannot be rasterized", k,
                       v[k]->x(), v[k]->y()));
-    in_band &= std::abs(v[k]->x()) <= exact::guard_band && std::abs(v[k]->y()) <= exact::guard_band;
-  }
-  if (in_band) {
-    int64_t x[3], y[3];
-    for (int k = 0; k < 3; ++k) x[k] = exact::snap(v[k]->x()), y[k] = exact::snap(v[k]->y());
-    add_part(x, y, 0);
-    return;
-  }
   const point corners[3] = {{a.x(), a.y()}, {b.x(), b.y()}, {c.x(), c.y()}};
   const guard_band_clipper clipped(corners);
   // The clipped polygon is convex; its fan keeps the polygon's orientation. A fan triangle that
@@ -118,17 +95,6 @@ exact_triangle::exact_triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& 
     const int64_t y[3] = {y0, exact::snap(clipped.poly[i].y), exact::snap(clipped.poly[i + 1].y)};
     add_part(x, y, sign);
   }
-}
-
-void exact_triangle::add_part(const int64_t (&x)[3], const int64_t (&y)[3], int64_t polygon_orientation) {
-  const int64_t area = orientation(x, y);
-  if (area == 0 || (polygon_orientation != 0 && (area > 0) != (polygon_orientation > 0))) return;
-  snapped_triangle& t = part_[parts++];
-  // Clockwise triangles are traversed as their counter-clockwise reordering.
-  const int i1 = area > 0 ? 1 : 2, i2 = area > 0 ? 2 : 1;
-  t.x[0] = x[0], t.y[0] = y[0];
-  t.x[1] = x[i1], t.y[1] = y[i1];
-  t.x[2] = x[i2], t.y[2] = y[i2];
 }
 
 exact_samples::exact_samples(const sample_pattern& pattern) {

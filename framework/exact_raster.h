@@ -2,8 +2,12 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "sample_pattern.h"
 
@@ -32,8 +36,13 @@ inline constexpr int64_t unit = int64_t(1) << subpixel_bits;  // one pixel in gr
 inline constexpr double guard_band = 2097152.0;  // 2^21 pixels
 inline constexpr int max_image_size = 16384;     // = 2^14, rst::rasterizer's limit too
 
-// A coordinate in pixels to grid units: round to nearest (ties to even, the default rounding mode).
-int64_t snap(double pixels);
+// A coordinate in pixels to grid units: round to nearest (ties to even, the default rounding
+// mode). Adding and subtracting 1.5 * 2^52 rounds a double below 2^51 in magnitude to an integer
+// in the current rounding mode, without a call into libm.
+inline int64_t snap(double pixels) {
+  constexpr double round_constant = 6755399441055744.0;
+  return int64_t((pixels * double(unit) + round_constant) - round_constant);
+}
 }  // namespace exact
 
 // A counter-clockwise triangle with non-zero area, vertices in grid units.
@@ -44,7 +53,7 @@ struct snapped_triangle {
 // One screen-space triangle, validated and snapped. Usually one snapped triangle; a triangle
 // reaching beyond the guard band becomes the fan of its clipped polygon (up to five).
 class exact_triangle {
-public:
+ public:
   // The x and y of v[0], v[1], v[2] (a Triangle's v). Throws std::invalid_argument naming the
   // vertex when a coordinate is NaN or infinite.
   explicit exact_triangle(const Eigen::Vector3f* v);
@@ -54,17 +63,50 @@ public:
   const snapped_triangle& part(int i) const { return part_[i]; }
   bool empty() const { return parts == 0; }
 
-private:
+ private:
+  // Vertices beyond the guard band, NaN or infinite (exact_raster.cpp).
+  void clip_or_reject(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c);
   void add_part(const int64_t (&x)[3], const int64_t (&y)[3], int64_t polygon_orientation);
 
   snapped_triangle part_[5];
   int parts = 0;
 };
 
+// Inline: for small triangles this is a good part of the work.
+inline exact_triangle::exact_triangle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  // |x| <= guard_band is false for NaN and infinities too: one test for all three cases.
+  auto in_band = [](const Eigen::Vector2d& p) {
+    return (std::abs(p.x()) <= exact::guard_band) & (std::abs(p.y()) <= exact::guard_band);
+  };
+  if (!(in_band(a) & in_band(b) & in_band(c))) {
+    clip_or_reject(a, b, c);
+    return;
+  }
+  const int64_t x[3] = {exact::snap(a.x()), exact::snap(b.x()), exact::snap(c.x())};
+  const int64_t y[3] = {exact::snap(a.y()), exact::snap(b.y()), exact::snap(c.y())};
+  add_part(x, y, 0);
+}
+
+inline exact_triangle::exact_triangle(const Eigen::Vector3f* v)
+    : exact_triangle(v[0].head<2>().cast<double>(), v[1].head<2>().cast<double>(), v[2].head<2>().cast<double>()) {}
+
+// Keeps the triangle when its snapped area is non-zero and, for a part of a clipped polygon
+// (polygon_orientation != 0), of the polygon's orientation.
+inline void exact_triangle::add_part(const int64_t (&x)[3], const int64_t (&y)[3], int64_t polygon_orientation) {
+  const int64_t area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+  if (area == 0 || (polygon_orientation != 0 && (area > 0) != (polygon_orientation > 0))) return;
+  snapped_triangle& t = part_[parts++];
+  // Clockwise triangles are traversed as their counter-clockwise reordering.
+  const int i1 = area > 0 ? 1 : 2, i2 = area > 0 ? 2 : 1;
+  t.x[0] = x[0], t.y[0] = y[0];
+  t.x[1] = x[i1], t.y[1] = y[i1];
+  t.x[2] = x[i2], t.y[2] = y[i2];
+}
+
 // Sample positions as offsets from a pixel's lower-left corner, in grid units (a pattern's
 // offsets snapped like vertices; the course's 2x2 grid and the Direct3D patterns lie on the grid).
 class exact_samples {
-public:
+ public:
   explicit exact_samples(const sample_pattern& pattern);
   int count() const { return int(x.size()); }
 
@@ -99,21 +141,30 @@ inline int clamp_to_int(int64_t v, int lo, int hi) { return int(std::clamp<int64
 
 inline constexpr int block = 8;
 
-// Visits the blocks of the triangle's pixel box (clamped to the image) that hold a covered
-// sample: full(x0, x1, y0, y1) when every sample of pixels [x0, x1) x [y0, y1) is covered,
-// partial(x0, x1, y0, y1, edges) otherwise. Sample offsets lie in [min_x, max_x] x [min_y, max_y].
-template <class Full, class Partial>
-void for_each_block(const snapped_triangle& t, int32_t min_x, int32_t max_x, int32_t min_y, int32_t max_y, int width,
-                    int height, Full&& full, Partial&& partial) {
-  edge e[3];
-  make_edges(t, e);
+// The pixels that can hold a covered sample, [x0, x1) x [y0, y1), not clamped to the image: pixel
+// p can when p * unit + [min, max] meets the triangle's [lo, hi]. Sample offsets lie in
+// [min_x, max_x] x [min_y, max_y].
+struct pixel_box {
+  int64_t x0, x1, y0, y1;
+};
+
+inline pixel_box pixel_box_of(const snapped_triangle& t, int32_t min_x, int32_t max_x, int32_t min_y, int32_t max_y) {
   const int64_t lo_x = std::min({t.x[0], t.x[1], t.x[2]}), hi_x = std::max({t.x[0], t.x[1], t.x[2]});
   const int64_t lo_y = std::min({t.y[0], t.y[1], t.y[2]}), hi_y = std::max({t.y[0], t.y[1], t.y[2]});
-  // Pixel p can hold a covered sample when p * unit + [min, max] meets [lo, hi].
-  const int x0 = clamp_to_int(-floor_units(max_x - lo_x), 0, width);
-  const int x1 = clamp_to_int(floor_units(hi_x - min_x) + 1, 0, width);
-  const int y0 = clamp_to_int(-floor_units(max_y - lo_y), 0, height);
-  const int y1 = clamp_to_int(floor_units(hi_y - min_y) + 1, 0, height);
+  return {-floor_units(max_x - lo_x), floor_units(hi_x - min_x) + 1, -floor_units(max_y - lo_y),
+          floor_units(hi_y - min_y) + 1};
+}
+
+// Visits the blocks of the pixel box b, clamped to the image, that hold a covered sample:
+// full(x0, x1, y0, y1) when every sample of pixels [x0, x1) x [y0, y1) is covered,
+// partial(x0, x1, y0, y1, edges) otherwise.
+template <class Full, class Partial>
+void for_each_block(const snapped_triangle& t, const pixel_box& b, int32_t min_x, int32_t max_x, int32_t min_y,
+                    int32_t max_y, int width, int height, Full&& full, Partial&& partial) {
+  edge e[3];
+  make_edges(t, e);
+  const int x0 = clamp_to_int(b.x0, 0, width), x1 = clamp_to_int(b.x1, 0, width);
+  const int y0 = clamp_to_int(b.y0, 0, height), y1 = clamp_to_int(b.y1, 0, height);
   for (int by = y0; by < y1; by += block) {
     const int by1 = std::min(by + block, y1);
     const int64_t Y = by * exact::unit + min_y, h = (by1 - 1 - by) * exact::unit + max_y - min_y;
@@ -138,6 +189,110 @@ void for_each_block(const snapped_triangle& t, int32_t min_x, int32_t max_x, int
   }
 }
 
+// Narrow triangles: a pixel box at most narrow_width pixels wide and narrow_height high is visited
+// row by row without blocks, its edge functions in 32 bits. Bound: such a box's triangle spans
+// less than 9 * 256 grid units in x and 257 * 256 in y (so do its edge vectors), the 8 lanes of a
+// row lie within 17 * 256 of each vertex in x, the rows and the one after them within 258 * 256 in
+// y, so |E| < 65792 * 4352 + 2304 * 66048 + 1 < 2^29.
+inline constexpr int narrow_width = 8, narrow_height = 256;
+
+inline bool is_narrow(const pixel_box& b) { return b.x1 - b.x0 <= narrow_width && b.y1 - b.y0 <= narrow_height; }
+
+// The bits i < 32 of a non-zero mask that are set form one run [first, last].
+inline int lowest_bit(uint32_t m) {
+#if defined(__GNUC__)
+  return __builtin_ctz(m);
+#else
+  int i = 0;
+  while (!(m >> i & 1u)) ++i;
+  return i;
+#endif
+}
+inline int highest_bit(uint32_t m) {
+#if defined(__GNUC__)
+  return 31 - __builtin_clz(m);
+#else
+  int i = 31;
+  while (!(m >> i & 1u)) --i;
+  return i;
+#endif
+}
+
+// The three edge functions at the centres of pixels x0 .. x0 + 7 of one row, in 32 bits; one
+// addition per edge and lane moves them a row up. covered() has bit i set when centre i is inside
+// all three edges.
+#if defined(__SSE2__)
+class narrow_row {
+ public:
+  narrow_row(const edge (&e)[3], int64_t X, int64_t Y) {
+    for (int k = 0; k < 3; ++k) {
+      const int32_t c = int32_t(e[k].at(X, Y)), s = int32_t(e[k].a * exact::unit);
+      lo[k] = _mm_add_epi32(_mm_set1_epi32(c), _mm_set_epi32(3 * s, 2 * s, s, 0));
+      hi[k] = _mm_add_epi32(lo[k], _mm_set1_epi32(4 * s));
+      up[k] = _mm_set1_epi32(int32_t(e[k].b * exact::unit));
+    }
+  }
+  // Lanes are inside when the sign bit of e0 | e1 | e2 is clear.
+  uint32_t covered4() const { return ~uint32_t(sign_bits(lo)) & 0xfu; }
+  uint32_t covered8() const { return ~uint32_t(sign_bits(lo) | sign_bits(hi) << 4) & 0xffu; }
+  void next() {
+    for (int k = 0; k < 3; ++k) lo[k] = _mm_add_epi32(lo[k], up[k]), hi[k] = _mm_add_epi32(hi[k], up[k]);
+  }
+
+ private:
+  static int sign_bits(const __m128i (&v)[3]) {
+    return _mm_movemask_ps(_mm_castsi128_ps(_mm_or_si128(_mm_or_si128(v[0], v[1]), v[2])));
+  }
+  __m128i lo[3], hi[3], up[3];
+};
+#else
+class narrow_row {
+ public:
+  narrow_row(const edge (&e)[3], int64_t X, int64_t Y) {
+    for (int k = 0; k < 3; ++k) {
+      const int32_t c = int32_t(e[k].at(X, Y)), s = int32_t(e[k].a * exact::unit);
+      for (int i = 0; i < 8; ++i) v[k][i] = c + i * s;
+      up[k] = int32_t(e[k].b * exact::unit);
+    }
+  }
+  uint32_t covered4() const { return covered(4); }
+  uint32_t covered8() const { return covered(8); }
+  void next() {
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 8; ++i) v[k][i] += up[k];
+  }
+
+ private:
+  uint32_t covered(int lanes) const {
+    uint32_t m = 0;
+    for (int i = 0; i < lanes; ++i) m |= uint32_t((v[0][i] | v[1][i] | v[2][i]) >= 0) << i;
+    return m;
+  }
+  int32_t v[3][8], up[3];
+};
+#endif
+
+// span(y, x_begin, x_end) for the covered centres of each row of a narrow box b, clamped to the
+// image.
+template <class Span>
+void for_each_narrow_span(const snapped_triangle& t, const pixel_box& b, int width, int height, Span& span) {
+  constexpr int32_t centre = int32_t(exact::unit / 2);
+  const int x0 = clamp_to_int(b.x0, 0, width), x1 = clamp_to_int(b.x1, 0, width);
+  const int y0 = clamp_to_int(b.y0, 0, height), y1 = clamp_to_int(b.y1, 0, height);
+  if (x0 >= x1 || y0 >= y1) return;
+  edge e[3];
+  make_edges(t, e);
+  narrow_row row(e, x0 * exact::unit + centre, y0 * exact::unit + centre);
+  const uint32_t lanes = (1u << (x1 - x0)) - 1;
+  if (x1 - x0 <= 4) {
+    for (int y = y0; y < y1; ++y, row.next())
+      if (const uint32_t m = row.covered4() & lanes) span(y, x0 + lowest_bit(m), x0 + highest_bit(m) + 1);
+  } else {
+    for (int y = y0; y < y1; ++y, row.next())
+      if (const uint32_t m = row.covered8() & lanes) span(y, x0 + lowest_bit(m), x0 + highest_bit(m) + 1);
+  }
+}
+
 }  // namespace exact_detail
 
 // One sample per pixel at its centre: span(y, x_begin, x_end) for each run of covered pixels
@@ -146,9 +301,14 @@ template <class Span>
 void for_each_covered_span(const exact_triangle& t, int width, int height, Span&& span) {
   using exact_detail::edge;
   constexpr int32_t centre = int32_t(exact::unit / 2);
-  for (int p = 0; p < t.part_count(); ++p)
+  for (int p = 0; p < t.part_count(); ++p) {
+    const exact_detail::pixel_box box = exact_detail::pixel_box_of(t.part(p), centre, centre, centre, centre);
+    if (exact_detail::is_narrow(box)) {
+      exact_detail::for_each_narrow_span(t.part(p), box, width, height, span);
+      continue;
+    }
     exact_detail::for_each_block(
-        t.part(p), centre, centre, centre, centre, width, height,
+        t.part(p), box, centre, centre, centre, centre, width, height,
         [&](int x0, int x1, int y0, int y1) {
           for (int y = y0; y < y1; ++y) span(y, x0, x1);
         },
@@ -169,6 +329,7 @@ void for_each_covered_span(const exact_triangle& t, int width, int height, Span&
             if (first <= last) span(y, first, last + 1);
           }
         });
+  }
 }
 
 // One sample per pixel at its centre: pixel(x, y) for each covered pixel.
@@ -187,7 +348,8 @@ void for_each_covered_sample(const exact_triangle& t, const exact_samples& sampl
   const int n = samples.count();
   for (int p = 0; p < t.part_count(); ++p)
     exact_detail::for_each_block(
-        t.part(p), samples.min_x, samples.max_x, samples.min_y, samples.max_y, width, height,
+        t.part(p), exact_detail::pixel_box_of(t.part(p), samples.min_x, samples.max_x, samples.min_y, samples.max_y),
+        samples.min_x, samples.max_x, samples.min_y, samples.max_y, width, height,
         [&](int x0, int x1, int y0, int y1) {
           for (int y = y0; y < y1; ++y)
             for (int x = x0; x < x1; ++x)

@@ -1,7 +1,6 @@
 // Hard cases of triangle coverage for the exact core (framework/exact_raster.h), each with its
 // answer: docs/robustness.md lists them with the rule that decides each.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <limits>
 #include <random>
@@ -88,9 +87,10 @@ TEST_CASE("a quad whose edges run through pixel centres: left and top edges in, 
   CHECK(o.at(3, 1) == 0);  // on the bottom edge
 }
 
-TEST_CASE("a square split along a diagonal through centres covers each pixel once; the diagonal's pixels "
-          "belong to the triangle to its right",
-          "[robustness][fill_rule]") {
+TEST_CASE(
+    "a square split along a diagonal through centres covers each pixel once; the diagonal's pixels "
+    "belong to the triangle to its right",
+    "[robustness][fill_rule]") {
   overdraw lower(10, 10), upper(10, 10);
   lower.draw({1.5, 1.5}, {7.5, 1.5}, {7.5, 7.5});  // its diagonal edge (7.5, 7.5) -> (1.5, 1.5) runs down: left
   upper.draw({1.5, 1.5}, {7.5, 7.5}, {1.5, 7.5});  // its diagonal edge runs up: right, excluded
@@ -166,7 +166,8 @@ TEST_CASE("edges just either side of a snapping tie: included or excluded as the
           "[robustness][snapping]") {
   // A coordinate halfway between two grid points rounds to the even one: 2.5 + 1/512 is 640.5
   // units and snaps to 640 = 2.5, onto the centres of column 2; a hair more snaps to 641.
-  const double tie = 2.5 + 1.0 / 512, above = std::nextafter(float(tie), 10.0f), below = std::nextafter(float(tie), 0.0f);
+  const double tie = 2.5 + 1.0 / 512, above = std::nextafter(float(tie), 10.0f),
+               below = std::nextafter(float(tie), 0.0f);
   auto column_2 = [](double left) {
     overdraw o(8, 4);
     draw_quad(o, left, 0.25, 5.75, 3.75);
@@ -296,34 +297,64 @@ TEST_CASE("clockwise and counter-clockwise triangles cover the same pixels and s
   CHECK(differ == 0);
 }
 
+// Whether the traversal (for_each_covered_pixel for the centre, for_each_covered_sample for other
+// patterns) differs from a plain loop over all pixels and samples of a 45 x 37 image with the same
+// snapped edge functions.
+bool traversal_differs(const rst::exact_triangle& e, const rst::exact_samples& s, bool centre) {
+  overdraw fast(45, 37, s.count()), plain(45, 37, s.count());
+  if (centre)
+    rst::for_each_covered_pixel(e, 45, 37, [&](int x, int y) { ++fast.at(x, y); });
+  else
+    rst::for_each_covered_sample(e, s, 45, 37, [&](int x, int y, int k) { ++fast.at(x, y, k); });
+  for (int p = 0; p < e.part_count(); ++p) {
+    rst::exact_detail::edge edges[3];
+    rst::exact_detail::make_edges(e.part(p), edges);
+    for (int y = 0; y < 37; ++y)
+      for (int x = 0; x < 45; ++x)
+        for (int k = 0; k < s.count(); ++k) {
+          const int64_t X = x * rst::exact::unit + s.x[k], Y = y * rst::exact::unit + s.y[k];
+          if (edges[0].at(X, Y) >= 0 && edges[1].at(X, Y) >= 0 && edges[2].at(X, Y) >= 0) ++plain.at(x, y, k);
+        }
+  }
+  return fast.count != plain.count;
+}
+
 TEST_CASE("block traversal gives what testing every sample gives", "[robustness][traversal]") {
-  // The fast path (8 x 8 blocks rejected, filled or tested) against a plain loop over all pixels
-  // and samples with the same snapped edge functions.
+  // The fast path (8 x 8 blocks rejected, filled or tested) against a plain loop.
   std::mt19937 rng(3);
   const rst::exact_samples centre(rst::sample_pattern::center()), grid(rst::sample_pattern::grid(2));
   int differ = 0;
   for (int n = 0; n < 1000; ++n) {
     const auto t = kit_test::random_triangle(-10, 50 + n % 5 * 10, kit_test::grid_vertices::anywhere, rng);
     const rst::exact_triangle e(t[0], t[1], t[2]);
-    for (const rst::exact_samples* s : {&centre, &grid}) {
-      overdraw fast(45, 37, s->count()), plain(45, 37, s->count());
-      if (s == &centre)
-        rst::for_each_covered_pixel(e, 45, 37, [&](int x, int y) { ++fast.at(x, y); });
-      else
-        rst::for_each_covered_sample(e, *s, 45, 37, [&](int x, int y, int k) { ++fast.at(x, y, k); });
-      for (int p = 0; p < e.part_count(); ++p) {
-        rst::exact_detail::edge edges[3];
-        rst::exact_detail::make_edges(e.part(p), edges);
-        for (int y = 0; y < 37; ++y)
-          for (int x = 0; x < 45; ++x)
-            for (int k = 0; k < s->count(); ++k) {
-              const int64_t X = x * rst::exact::unit + s->x[k], Y = y * rst::exact::unit + s->y[k];
-              if (edges[0].at(X, Y) >= 0 && edges[1].at(X, Y) >= 0 && edges[2].at(X, Y) >= 0) ++plain.at(x, y, k);
-            }
-      }
-      differ += fast.count != plain.count;
-    }
+    differ += traversal_differs(e, centre, true) + traversal_differs(e, grid, false);
   }
+  CHECK(differ == 0);
+}
+
+TEST_CASE("narrow triangles (rows in 32 bits) give what testing every sample gives", "[robustness][traversal]") {
+  // Pixel boxes up to narrow_width x narrow_height are traversed row by row with 32-bit edge
+  // functions: small and tall thin triangles, across the image's sides, half with vertices on
+  // pixel centres (ties), and the widest and tallest boxes the path takes, steep both ways.
+  std::mt19937 rng(11);
+  const rst::exact_samples centre(rst::sample_pattern::center());
+  std::uniform_real_distribution<double> u(0, 1), corner_x(-12, 50), corner_y(-300, 45);
+  const double widths[] = {0.3, 1, 2.8, 4, 6.5, 8.99}, heights[] = {0.3, 3.5, 8, 40, 256.99};
+  int differ = 0, narrow = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const auto where = n % 2 ? kit_test::grid_vertices::pixel_centres : kit_test::grid_vertices::anywhere;
+    const double w = widths[n % 6], h = heights[n / 6 % 5], x = corner_x(rng),
+                 y = h > 40 ? corner_y(rng) : corner_y(rng) / 8;
+    kit_test::screen_triangle t;
+    for (auto& p : t) p = {kit_test::place(x + w * u(rng), where), kit_test::place(y + h * u(rng), where)};
+    if (n % 10 == 0) t = {Vector2d(x, y), Vector2d(x + w, y + h * u(rng)), Vector2d(x + w * u(rng), y + h)};
+    const rst::exact_triangle e(t[0], t[1], t[2]);
+    constexpr int32_t c = int32_t(rst::exact::unit / 2);
+    narrow += !e.empty() && rst::exact_detail::is_narrow(rst::exact_detail::pixel_box_of(e.part(0), c, c, c, c));
+    differ += traversal_differs(e, centre, true);
+  }
+  INFO(narrow << " of 3000 triangles took the narrow path");
+  CHECK(narrow > 2000);
   CHECK(differ == 0);
 }
 
@@ -332,7 +363,8 @@ TEST_CASE("NaN and infinite vertices are rejected with an error naming the verte
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   CHECK_THROWS_WITH(rst::exact_triangle({1, 1}, {nan, 2}, {3, 1}), Catch::Contains("vertex 1"));
   CHECK_THROWS_AS(rst::exact_triangle({1, 1}, {2, 2}, {3, -inf}), std::invalid_argument);
-  CHECK_THROWS_WITH(rst::exact_triangle({inf, 1}, {2, 2}, {3, 1}), Catch::Contains("vertex 0") && Catch::Contains("inf"));
+  CHECK_THROWS_WITH(rst::exact_triangle({inf, 1}, {2, 2}, {3, 1}),
+                    Catch::Contains("vertex 0") && Catch::Contains("inf"));
   const Eigen::Vector3f v[3] = {{1, 1, 0}, {2, 2, 0}, {std::numeric_limits<float>::quiet_NaN(), 1, 0}};
   CHECK_THROWS_WITH(rst::exact_triangle(v), Catch::Contains("vertex 2") && Catch::Contains("NaN"));
   overdraw o(8, 8);

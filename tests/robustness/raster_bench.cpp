@@ -49,11 +49,13 @@ std::vector<screen_triangle> small_triangles() {
   return out;
 }
 
+// The per-pixel work, the same for both renderers.
+inline void write_pixel(image& img, int x, int y) { img[size_t(y) * size + x] = colour; }
+
 void draw_exact(const std::vector<screen_triangle>& triangles, image& img) {
   for (const screen_triangle& t : triangles)
-    rst::for_each_covered_span(rst::exact_triangle(t[0], t[1], t[2]), size, size, [&](int y, int x0, int x1) {
-      std::fill(img.data() + size_t(y) * size + x0, img.data() + size_t(y) * size + x1, colour);
-    });
+    rst::for_each_covered_pixel(rst::exact_triangle(t[0], t[1], t[2]), size, size,
+                                [&](int x, int y) { write_pixel(img, x, y); });
 }
 
 // The course skeleton's way: float cross products per pixel centre over the bounding box.
@@ -69,13 +71,14 @@ void draw_naive(const std::vector<screen_triangle>& triangles, image& img) {
   for (const screen_triangle& t : triangles) {
     Eigen::Vector3f v[3];
     for (int k = 0; k < 3; ++k) v[k] = Eigen::Vector3f(float(t[k].x()), float(t[k].y()), 0);
+    // The pixels the bounding box overlaps, [floor(min), ceil(max)): they hold every centre in it.
     const int x0 = std::max(0, int(std::floor(std::min({v[0].x(), v[1].x(), v[2].x()}))));
-    const int x1 = std::min(size - 1, int(std::ceil(std::max({v[0].x(), v[1].x(), v[2].x()}))));
+    const int x1 = std::min(size, int(std::ceil(std::max({v[0].x(), v[1].x(), v[2].x()}))));
     const int y0 = std::max(0, int(std::floor(std::min({v[0].y(), v[1].y(), v[2].y()}))));
-    const int y1 = std::min(size - 1, int(std::ceil(std::max({v[0].y(), v[1].y(), v[2].y()}))));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x)
-        if (inside_triangle(x + 0.5f, y + 0.5f, v)) img[size_t(y) * size + x] = colour;
+    const int y1 = std::min(size, int(std::ceil(std::max({v[0].y(), v[1].y(), v[2].y()}))));
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x)
+        if (inside_triangle(x + 0.5f, y + 0.5f, v)) write_pixel(img, x, y);
   }
 }
 
