@@ -14,3 +14,11 @@ target_include_directories(kit_framework SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 add_library(kit_catch_main OBJECT catch_main.cpp)
 target_link_libraries(kit_catch_main PUBLIC Catch2::Catch2)
+
+# Scene files (docs/scenes.md): the scene type, its loader, procedural and OBJ meshes.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+add_library(kit_scene STATIC scene.cpp scene_loader.cpp procedural_mesh.cpp obj_mesh.cpp)
+target_include_directories(kit_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kit_scene PUBLIC Eigen3::Eigen fmt::fmt PRIVATE nlohmann_json::nlohmann_json
+                                       tinyobjloader::tinyobjloader)
