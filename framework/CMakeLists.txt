@@ -18,7 +18,9 @@ target_link_libraries(kit_catch_main PUBLIC Catch2::Catch2)
 # Scene files (docs/scenes.md): the scene type, its loader, procedural and OBJ meshes.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
-add_library(kit_scene STATIC scene.cpp scene_loader.cpp procedural_mesh.cpp obj_mesh.cpp)
+# scene_course_draw and scene_app draw a scene through the course API, for the assignment apps.
+add_library(kit_scene STATIC scene.cpp scene_loader.cpp procedural_mesh.cpp obj_mesh.cpp scene_course_draw.cpp
+                      scene_app.cpp)
 target_include_directories(kit_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kit_scene PUBLIC Eigen3::Eigen fmt::fmt PRIVATE nlohmann_json::nlohmann_json
+target_link_libraries(kit_scene PUBLIC kit_framework PRIVATE nlohmann_json::nlohmann_json
                                        tinyobjloader::tinyobjloader)

@@ -15,6 +15,7 @@ void add_app_options(CLI::App& cli, app_options& options) {
       ->each([&options](const std::string&) { options.angle_given = true; });
   cli.add_option("output", options.output, "Write the image to this PNG file instead of opening a window");
   cli.add_flag("--headless", options.headless, "Never open a window (also: RST_HEADLESS=1)");
+  cli.add_option("--scene", options.scene_file, "Draw this scene file (docs/scenes.md) instead of the course's scene");
 }
 
 int run_app(const std::string& name, const app_options& options, const std::function<cv::Mat(float angle)>& render) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -61,7 +62,7 @@ class field {
   float number() const {
     if (!value_.is_number()) expected("a number");
     const double d = value_.get<double>();
-    if (!std::isfinite(d) || std::abs(d) > 3.4e38) expected("a finite number");
+    if (!std::isfinite(d) || std::abs(d) > 3.4e38) expected("a finite number (within the range of a float)");
     return static_cast<float>(d);
   }
   float positive_number() const {
@@ -319,7 +320,7 @@ scene parse_scene(const std::string& json_text, const std::string& file) {
   json document;
   try {
     document = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number too large for a double
     throw scene_error(fmt::format("{}: not valid JSON (NaN and Infinity are not JSON numbers): {}", file, e.what()));
   }
   const field root(file, document, "");

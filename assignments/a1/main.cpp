@@ -4,6 +4,7 @@
 //   a1 -r 20 [out.png]    writes the triangle rotated by 20 degrees
 //   a1 --axis 1 1 0 -r 40 rotates about that axis with get_rotation (A1T3) instead
 //   a1 --lookat           views the scene with get_view_matrix(eye, gaze, up) (A1T4)
+//   a1 --scene FILE       draws a scene file's triangles as wireframes (docs/scenes.md)
 #include <CLI/CLI.hpp>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "camera.h"
 #include "image_io.h"
 #include "rasterizer.h"
+#include "scene_app.h"
 
 int main(int argc, char** argv) {
   CLI::App cli{"Assignment 1: the model and projection matrices, shown on the course's triangle"};
@@ -23,6 +25,15 @@ int main(int argc, char** argv) {
   cli.add_flag("--lookat", lookat, "View the scene with get_view_matrix(eye, gaze, up) (A1T4)");
   CLI11_PARSE(cli, argc, argv);
 
+  const auto model = [&](float angle) {
+    return axis.empty() ? get_model_matrix(angle) : get_rotation({axis[0], axis[1], axis[2]}, angle);
+  };
+  if (!options.scene_file.empty()) {
+    const auto look_at = [](Eigen::Vector3f eye, Eigen::Vector3f gaze, Eigen::Vector3f up) { return get_view_matrix(eye, gaze, up); };
+    const rst::course_tasks tasks{model, get_projection_matrix, look_at, lookat};
+    return rst::run_scene_app("a1", options, tasks, [](rst::rasterizer&, const rst::scene&) { return rst::Primitive::Line; });
+  }
+
   const Eigen::Vector3f eye_pos(0, 0, 5);
   const std::vector<Eigen::Vector3f> pos{{2, 0, -2}, {0, 2, -2}, {-2, 0, -2}};
   const std::vector<Eigen::Vector3i> ind{{0, 1, 2}};
@@ -33,7 +44,7 @@ int main(int argc, char** argv) {
 
   return rst::run_app("a1", options, [&](float angle) {
     r.clear(rst::Buffers::Color | rst::Buffers::Depth);
-    r.set_model(axis.empty() ? get_model_matrix(angle) : get_rotation({axis[0], axis[1], axis[2]}, angle));
+    r.set_model(model(angle));
     r.set_view(lookat ? get_view_matrix(eye_pos, {0, 0, -1}, {0, 1, 0}) : get_view_matrix(eye_pos));
     r.set_projection(get_projection_matrix(45, 1, 0.1, 50));
     r.draw(pos_id, ind_id, rst::Primitive::Line);

@@ -3,6 +3,8 @@
 //   a2                    window: a / d rotate by 10 degrees, Esc quits
 //   a2 out.png            writes the image
 //   a2 --msaa out.png     the same with 2 x 2 samples per pixel
+//   a2 --scene FILE       draws a scene file (docs/scenes.md): always with the z-buffer; its
+//                         effects.msaa N > 1 at the standard positions, effects.wireframe as lines
 #include <CLI/CLI.hpp>
 
 #include "a1.h"
@@ -11,7 +13,9 @@
 #include "camera.h"
 #include "image_io.h"
 #include "rasterizer.h"
+#include "sample_pattern.h"
 #include "scene.h"
+#include "scene_app.h"
 
 int main(int argc, char** argv) {
   CLI::App cli{"Assignment 2: filled triangles and the z-buffer, on the course's two triangles"};
@@ -20,6 +24,15 @@ int main(int argc, char** argv) {
   bool msaa = false;
   cli.add_flag("--msaa", msaa, "Anti-alias with 2 x 2 samples per pixel (A2T3)");
   CLI11_PARSE(cli, argc, argv);
+
+  if (!options.scene_file.empty()) {
+    const auto look_at = [](Eigen::Vector3f eye, Eigen::Vector3f gaze, Eigen::Vector3f up) { return get_view_matrix(eye, gaze, up); };
+    const rst::course_tasks tasks{get_model_matrix, get_projection_matrix, look_at};
+    return rst::run_scene_app("a2", options, tasks, [](rst::rasterizer& r, const rst::scene& s) {
+      if (s.effects.msaa > 1) r.set_sample_pattern(rst::sample_pattern::standard(s.effects.msaa));
+      return s.effects.wireframe ? rst::Primitive::Line : rst::Primitive::Triangle;
+    });
+  }
 
   using namespace a2_scene;
   rst::rasterizer r(width, height);
