@@ -16,3 +16,13 @@ foreach(pair "a1_reference;a1_triangle" "a2_reference;a2_two_triangles")
     set_tests_properties(scene.${app}.scene_file_draws_the_course_scene PROPERTIES LABELS "scene;apps")
   endif()
 endforeach()
+
+# A broken scene file ends the app with an error naming the file and the field.
+if(TARGET a2_reference)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/msaa_3.json "{\"objects\": [], \"effects\": {\"msaa\": 3}}\n")
+  add_test(NAME scene.a2_reference.broken_scene_file_is_an_error
+           COMMAND bash ${KIT_ROOT}/tests/apps/expect_run.sh --set RST_HEADLESS=1 --fails
+                   --stderr "msaa_3\\.json: effects\\.msaa: expected one of 1, 2, 4, 8, 16" --
+                   $<TARGET_FILE:a2_reference> --scene ${CMAKE_CURRENT_BINARY_DIR}/msaa_3.json out.png)
+  set_tests_properties(scene.a2_reference.broken_scene_file_is_an_error PROPERTIES LABELS "scene;apps")
+endif()
