@@ -303,8 +303,9 @@ effects read_effects(const field& f) {
     const field m = f.child("msaa");
     const std::string what = fmt::format("one of {}", fmt::join(msaa_values(), ", "));
     if (!m.value().is_number_integer()) m.expected(what);
-    e.msaa = m.value().get<int>();
-    if (std::find(msaa_values().begin(), msaa_values().end(), e.msaa) == msaa_values().end()) m.expected(what);
+    const auto samples = m.value().get<long long>();
+    if (std::find(msaa_values().begin(), msaa_values().end(), samples) == msaa_values().end()) m.expected(what);
+    e.msaa = static_cast<int>(samples);
   }
   if (f.has("clipping")) e.clipping = f.child("clipping").boolean();
   if (f.has("wireframe")) e.wireframe = f.child("wireframe").boolean();

@@ -43,6 +43,7 @@ TEST_CASE("broken scenes name the file, the field and what was expected", "[scen
       {R"({"objects": [], "effects": {"visibility": "zbuffer"}})", "broken.json: effects.visibility:",
        "expected one of none, painter, depth_test, got \"zbuffer\""},
       {R"({"objects": [], "effects": {"msaa": 3}})", "broken.json: effects.msaa:", "expected one of 1, 2, 4, 8, 16, got 3"},
+      {R"({"objects": [], "effects": {"msaa": 4294967300}})", "broken.json: effects.msaa:", "got 4294967300"},
       {R"({"objects": [], "effects": {"shading": "smooth"}})", "broken.json: effects.shading:",
        "one of none, flat, gouraud, phong"},
       {R"({"objects": [], "effects": {"clipping": 1}})", "broken.json: effects.clipping:", "expected true or false"},
