@@ -246,7 +246,8 @@ void check_input(const checker& c, test_spec& t) {
         check_args(c, *f, in["calls"][i], "input.calls[" + std::to_string(i) + "]");
     }
   } else if (kind == "screen_triangles") {
-    c.only_keys(in, "input.", {"kind", "width", "height", "samples", "triangles"});
+    c.only_keys(in, "input.", {"kind", "width", "height", "samples", "triangles", "count_writes"});
+    if (in.contains("count_writes")) c.boolean(in["count_writes"], "input.count_writes");
     c.integer(c.require(in, "width", "input."), "input.width", 1, 4096);
     c.integer(c.require(in, "height", "input."), "input.height", 1, 4096);
     const long samples = in.contains("samples") ? c.integer(in["samples"], "input.samples", 1, 4) : 1;
@@ -325,7 +326,7 @@ void check_metric(const checker& c, test_spec& t, const json& m) {
       {"values", {"abs_tolerance", "rel_tolerance"}},
       {"boolean", {"ambiguous_distance"}},
       {"throws", {}},
-      {"coverage", {"ambiguous_distance", "depth_tie", "colour_threshold", "depth_tolerance"}},
+      {"coverage", {"ambiguous_distance", "depth_tie", "colour_threshold", "depth_tolerance", "shared_edge_tolerance"}},
       {"image", {"colour_threshold", "position_allowance"}},
       {"build", {}},
   };
@@ -376,6 +377,10 @@ void check_metric(const checker& c, test_spec& t, const json& m) {
       c.fail("metric.kind", "an image is compared with \"coverage\" or \"image\"");
     if (spec.kind == "coverage" && kind == "scene" && t.input["primitive"] != "triangle")
       c.fail("metric.kind", "\"coverage\" needs filled triangles; compare a wireframe with \"image\"");
+    if (m.contains("shared_edge_tolerance") &&
+        (kind != "screen_triangles" || !t.input.value("count_writes", false) || t.input.value("samples", 1) != 1))
+      c.fail("metric.shared_edge_tolerance",
+             "needs a one-sample \"screen_triangles\" input with \"count_writes\": true");
   }
 }
 

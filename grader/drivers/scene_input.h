@@ -73,6 +73,7 @@ inline json draw_screen_triangles(const json& input, const std::filesystem::path
   }
   rst::rasterizer r(width, height);
   if (samples > 1) r.set_sample_pattern(pattern_for(samples));
+  if (input.value("count_writes", false)) r.count_pixel_writes();
   json output{{"kind", "image"}, {"samples", samples}};
   const json drawn = guarded([&] {
     r.draw_screen_triangles(triangles);

@@ -8,6 +8,7 @@ add_library(grader_evaluation STATIC
   metric_matrix.cpp
   metric_boolean.cpp
   metric_coverage.cpp
+  shared_edges.cpp
   metric_image.cpp
   feedback.cpp
   mistakes.cpp

@@ -13,6 +13,7 @@
 #include "metric_matrix.h"
 #include "mistakes.h"
 #include "outputs.h"
+#include "shared_edges.h"
 
 namespace grader {
 
@@ -33,8 +34,12 @@ std::vector<screen_triangle> geometry_of(const json& input, const driver_output&
 }
 
 coverage_map classify_for(const test_spec& t, const std::vector<screen_triangle>& geometry, const image_data& img) {
-  return classify(geometry, img.width, img.height, t.input.value("samples", 1),
-                  param(t.metric, "ambiguous_distance", 1e-3), param(t.metric, "depth_tie", 1e-5));
+  const double distance = param(t.metric, "ambiguous_distance", 1e-3);
+  coverage_map m = classify(geometry, img.width, img.height, t.input.value("samples", 1), distance,
+                            param(t.metric, "depth_tie", 1e-5));
+  if (t.metric.params.contains("shared_edge_tolerance"))
+    m.on_shared_edge = shared_edge_pixels(geometry, img.width, img.height, distance);
+  return m;
 }
 
 // `map`: the pixel classes of the expected output's geometry (coverage only).

@@ -42,6 +42,8 @@ struct coverage_map {
   std::vector<int> winner;               // single sample: the nearest covering triangle, or -1
   std::vector<Eigen::Vector3f> color;    // what the pixel should be: the mean of its samples' colours
   std::vector<float> depth;              // single sample: the winner's depth (+inf when none)
+  // One sample: the pixels on shared edges (shared_edges.h); empty unless the test checks them.
+  std::vector<unsigned char> on_shared_edge;
 
   size_t at(int x, int y) const { return size_t(y) * width + x; }
 };

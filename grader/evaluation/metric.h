@@ -18,6 +18,7 @@ struct pixel_report {
   int width = 0, height = 0;
   std::vector<pixel_status> status;  // index y * width + x, +y up
   int missing = 0, extra = 0, wrong_colour = 0, wrong_depth = 0, not_counted = 0;
+  int drawn_twice = 0;           // charged by the exactly-once rule on shared edges (shared_edges.h)
   int grader_disagreements = 0;  // the reference and the geometry disagree (not counted; a note)
 };
 

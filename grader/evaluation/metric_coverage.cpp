@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+
+#include "shared_edges.h"
 
 namespace grader {
 
@@ -20,6 +23,7 @@ std::string pixel_summary(const pixel_report& r, double errors, const std::strin
   std::string s =
       fmt::format("{} pixels wrong: {} missing, {} extra, {} wrong colour", errors, r.missing, r.extra, r.wrong_colour);
   if (r.wrong_depth) s += fmt::format(", {} wrong depth", r.wrong_depth);
+  if (r.drawn_twice) s += fmt::format(", {} drawn twice", r.drawn_twice);
   if (r.not_counted) s += fmt::format("; {} pixels not counted ({})", r.not_counted, not_counted_reason);
   return s;
 }
@@ -71,11 +75,19 @@ metric_outcome compare_coverage(const test_spec& test, const image_data& yours, 
     }
   metric_outcome out;
   out.errors = r.missing + r.extra + r.wrong_colour + r.wrong_depth;
+  std::optional<shared_edge_outcome> shared;
+  if (check_depth && !geometry.on_shared_edge.empty()) {
+    shared = check_shared_edges(geometry.on_shared_edge, yours, param(test.metric, "shared_edge_tolerance", 0.1),
+                                out.errors == 0, r);
+    out.errors += shared->errors;
+    out.details += shared->details;
+  }
   out.summary = pixel_summary(r, out.errors,
                               fmt::format("a sample within {} pixel of an edge, or a depth tie",
                                           param(test.metric, "ambiguous_distance", 1e-3)));
   if (depth) out.summary += fmt::format("; depth tolerance {}", depth_tolerance);
   out.summary += fmt::format("; colour tolerance {} of 255 per channel", threshold);
+  if (shared) out.summary += ";\n" + shared->summary;
   if (r.grader_disagreements)
     out.details += fmt::format(
         "  note: at {} pixels the reference's image and the geometry disagree; they are not "

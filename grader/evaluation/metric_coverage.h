@@ -6,6 +6,8 @@
 // where a triangle belongs is missing, one drawn where none belongs is extra, another colour (the
 // wrong triangle in front, a wrong blend) is a wrong colour. With depth_tolerance, the depth
 // buffer of a covered pixel must match too (one sample per pixel). Errors: all of those.
+// With shared_edge_tolerance (and check_depth: the submission against the reference), the
+// exactly-once rule of shared_edges.h adds its charged pixels.
 // check_geometry: the expected image is the reference's; a pixel where it disagrees with the
 // geometry is not counted either (and reported as a note: it would be a grader bug).
 

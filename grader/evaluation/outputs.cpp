@@ -109,6 +109,8 @@ read_result read_output(const std::filesystem::path& dir, const test_spec& test)
     const size_t pixels = size_t(width) * size_t(height);
     if (!read_floats(dir / "color.f32", pixels * 3, img.color, r.error)) return r;
     if (!read_floats(dir / "depth.f32", pixels, img.depth, r.error)) return r;
+    if (test.input.value("count_writes", false) && !read_floats(dir / "writes.f32", pixels, img.writes, r.error))
+      return r;
     for (size_t p = 0; p < pixels; ++p) {
       float* c = &img.color[p * 3];
       if (std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2])) continue;

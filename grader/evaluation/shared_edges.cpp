@@ -1,0 +1,136 @@
+#include "shared_edges.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace grader {
+
+namespace {
+
+using point = std::pair<double, double>;
+
+double side(const point& a, const point& b, const Eigen::Vector3d& c) {
+  return (b.first - a.first) * (c.y() - a.second) - (b.second - a.second) * (c.x() - a.first);
+}
+
+// shared[t * 3 + k]: edge v[k] -> v[k + 1] of triangle t is shared as the header says.
+std::vector<bool> shared_edges(const std::vector<screen_triangle>& triangles) {
+  struct use {
+    size_t triangle;
+    int edge;
+    double side;  // of the third vertex, seen along the edge from its smaller end point
+  };
+  std::map<std::pair<point, point>, std::vector<use>> edges;
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const screen_triangle& tri = triangles[t];
+    if (!(tri.signed_area() != 0 && std::isfinite(tri.signed_area()))) continue;
+    for (int k = 0; k < 3; ++k) {
+      point a{tri.v[k].x(), tri.v[k].y()}, b{tri.v[(k + 1) % 3].x(), tri.v[(k + 1) % 3].y()};
+      if (b < a) std::swap(a, b);
+      edges[{a, b}].push_back({t, k, side(a, b, tri.v[(k + 2) % 3])});
+    }
+  }
+  std::vector<bool> shared(triangles.size() * 3, false);
+  for (const auto& [key, uses] : edges) {
+    if (uses.size() != 2 || uses[0].triangle == uses[1].triangle) continue;
+    if (!((uses[0].side > 0 && uses[1].side < 0) || (uses[0].side < 0 && uses[1].side > 0))) continue;
+    for (const use& u : uses) shared[u.triangle * 3 + u.edge] = true;
+  }
+  return shared;
+}
+
+double segment_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double x, double y) {
+  const Eigen::Vector2d p(x, y), a2 = a.head<2>(), d = b.head<2>() - a2;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a2).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a2 + t * d)).norm();
+}
+
+bool black(const float* c) { return std::max({c[0], c[1], c[2]}) <= 0.5f; }
+
+}  // namespace
+
+std::vector<unsigned char> shared_edge_pixels(const std::vector<screen_triangle>& triangles, int width, int height,
+                                              double ambiguous_distance) {
+  const std::vector<bool> shared = shared_edges(triangles);
+  // 1: near a shared edge; 2: near another edge, or inside a triangle away from its edges.
+  std::vector<unsigned char> state(size_t(width) * height, 0);
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const screen_triangle& tri = triangles[t];
+    const double pad = ambiguous_distance + 1;
+    auto range = [&](int axis, int size) {
+      const double lo = std::min({tri.v[0][axis], tri.v[1][axis], tri.v[2][axis]}) - pad;
+      const double hi = std::max({tri.v[0][axis], tri.v[1][axis], tri.v[2][axis]}) + pad;
+      return std::pair<int, int>(int(std::clamp(std::floor(lo), 0.0, double(size))),
+                                 int(std::clamp(std::ceil(hi), 0.0, double(size))));
+    };
+    const auto [x0, x1] = range(0, width);
+    const auto [y0, y1] = range(1, height);
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const double sx = x + 0.5, sy = y + 0.5;
+        bool near_shared = false, near_other = false;
+        for (int k = 0; k < 3; ++k) {
+          if (segment_distance(tri.v[k], tri.v[(k + 1) % 3], sx, sy) > ambiguous_distance) continue;
+          (shared[t * 3 + k] ? near_shared : near_other) = true;
+        }
+        const unsigned char here = near_other ? 2 : near_shared ? 1 : tri.inside(sx, sy) ? 2 : 0;
+        unsigned char& s = state[size_t(y) * width + x];
+        s = std::max(s, here);
+      }
+  }
+  for (unsigned char& s : state) s = s == 1;
+  return state;
+}
+
+shared_edge_outcome check_shared_edges(const std::vector<unsigned char>& on_shared_edge, const image_data& yours,
+                                       double tolerance, bool rest_right, pixel_report& report) {
+  shared_edge_outcome out;
+  const int w = yours.width, h = yours.height;
+  std::vector<size_t> dropped;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!on_shared_edge[size_t(y) * w + x]) continue;
+      ++out.pixels;
+      if (black(yours.rgb(x, y))) {
+        dropped.push_back(size_t(y) * w + x);
+      } else if (!yours.writes.empty() && yours.writes[yours.index(x, y)] >= 2) {
+        ++out.doubled;
+      }
+    }
+  out.dropped = int(dropped.size());
+  const double allowed = tolerance * out.pixels;
+  out.summary = fmt::format(
+      "{} pixels on edges shared by two triangles (each must be drawn exactly once; up to {:.0f}% of them may be "
+      "dropped, and up to {:.0f}% drawn twice): {} dropped, {} drawn twice",
+      out.pixels, tolerance * 100, tolerance * 100, out.dropped, out.doubled);
+  if (out.dropped > allowed) {
+    out.errors += out.dropped;
+    for (size_t p : dropped) {
+      if (report.status[p] == pixel_status::not_counted) --report.not_counted;
+      report.status[p] = pixel_status::missing;
+      ++report.missing;
+    }
+    out.details += fmt::format("  pixels on shared edges dropped ({} of {})", out.dropped, out.pixels) +
+                   (rest_right ? ": your inside test is strict on every edge, so a pixel centre exactly on an edge "
+                                 "between two triangles is in neither; use the top-left rule, or >= on left and top "
+                                 "edges.\n"
+                               : ".\n");
+  }
+  if (out.doubled > allowed) {
+    out.errors += out.doubled;
+    report.drawn_twice += out.doubled;
+    out.details += fmt::format("  pixels on shared edges drawn twice ({} of {})", out.doubled, out.pixels) +
+                   (rest_right ? ": your inside test includes every edge (>= 0), so a pixel centre exactly on an "
+                                 "edge between two triangles is in both; use the top-left rule, or > on right and "
+                                 "bottom edges.\n"
+                               : ".\n");
+  }
+  return out;
+}
+
+}  // namespace grader
