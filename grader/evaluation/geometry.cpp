@@ -12,13 +12,6 @@ double cross(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double x, doubl
   return (b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x());
 }
 
-double segment_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double x, double y) {
-  const Eigen::Vector2d p(x, y), a2 = a.head<2>(), d = b.head<2>() - a2;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a2).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a2 + t * d)).norm();
-}
-
 bool number3(const nlohmann::json& j) {
   if (!j.is_array() || j.size() != 3) return false;
   for (const auto& x : j)
@@ -27,6 +20,13 @@ bool number3(const nlohmann::json& j) {
 }
 
 }  // namespace
+
+double segment_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double x, double y) {
+  const Eigen::Vector2d p(x, y), a2 = a.head<2>(), d = b.head<2>() - a2;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a2).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a2 + t * d)).norm();
+}
 
 double screen_triangle::signed_area() const {
   return (v[1].x() - v[0].x()) * (v[2].y() - v[0].y()) - (v[2].x() - v[0].x()) * (v[1].y() - v[0].y());

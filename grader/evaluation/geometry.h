@@ -26,6 +26,9 @@ struct screen_triangle {
   bool inside(double x, double y) const;
 };
 
+// Distance from (x, y) to the segment a -> b (x and y of a and b).
+double segment_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double x, double y);
+
 // [{"v": [[x, y, z] x 3], "color": [r, g, b]}, ...]; false with a message when malformed.
 bool parse_triangles(const nlohmann::json& j, std::vector<screen_triangle>& out, std::string& error);
 // [[x, y, z] x 3] (for call arguments), colour black.

@@ -43,13 +43,6 @@ std::vector<bool> shared_edges(const std::vector<screen_triangle>& triangles) {
   return shared;
 }
 
-double segment_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double x, double y) {
-  const Eigen::Vector2d p(x, y), a2 = a.head<2>(), d = b.head<2>() - a2;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a2).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a2 + t * d)).norm();
-}
-
 bool black(const float* c) { return std::max({c[0], c[1], c[2]}) <= 0.5f; }
 
 }  // namespace

@@ -30,7 +30,7 @@ const std::vector<expectation>& expectations() {
       {"a2", "one_winding", "clockwise_rejected", "a2t1-(cw|cw-edges|subpixel|shared-edges|shared-edge-centres)"},
       {"a2", "half_pixel_off", "half_pixel_off",
        "a2t2-(small|clockwise|clockwise-small|thin|offscreen|partly-offscreen|image-size|pixel-centres|"
-       "integer-vertices|interpolated-depth|course-scene|depth-.*)"},
+       "integer-vertices|interpolated-depth|course-scene|behind-camera|seams-grid|seams-fan|depth-.*)"},
       {"a2", "black_edges", "msaa_black_edges",
        "a2t3-(shared-edge|overlap|intersecting|scene|rectangle-seam|crossing-red-first|crossing-blue-first)"},
   };
