@@ -104,7 +104,7 @@ int run_batch(const manifest& kit, const batch_options& options, const sandbox& 
       char seconds[32];
       std::snprintf(seconds, sizeof(seconds), "%.1f s",
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
-      line = entry.name + ": " + points_text(std::round(score * 100) / 100) + " / " + points_text(max) + " (" + seconds +
+      line = entry.name + ": " + score_text(score) + " / " + points_text(max) + " (" + seconds +
              (r.build_ok ? "" : ", build errors") + ")";
     } catch (const std::exception& e) {
       line = entry.name + ": GRADER ERROR: " + e.what();
@@ -128,7 +128,7 @@ int run_batch(const manifest& kit, const batch_options& options, const sandbox& 
   size_t graded = 0;
   for (const gradebook_row& row : rows) {
     out << std::left << std::setw(int(width)) << row.submission << "  "
-        << (row.graded ? points_text(row.total) + " / " + points_text(max) : std::string("not graded"));
+        << (row.graded ? score_text(row.total) + " / " + points_text(max) : std::string("not graded"));
     if (!row.mistakes.empty()) {
       out << "  (";
       for (size_t i = 0; i < row.mistakes.size(); ++i) out << (i ? ", " : "") << row.mistakes[i];

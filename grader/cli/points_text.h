@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -11,5 +12,8 @@ inline std::string points_text(double value) {
   std::snprintf(text, sizeof(text), "%g", value);
   return text;
 }
+
+// A score as printed for people: to two decimals ("47.34"); files keep the full value.
+inline std::string score_text(double value) { return points_text(std::round(value * 100) / 100); }
 
 }  // namespace grader

@@ -15,12 +15,12 @@ void print_result_table(std::ostream& os, const grading_result& r, const assignm
   const double score = total_score(r), max = max_points(r);
   for (size_t i = 0; i < r.tests.size(); ++i) {
     const test_result& t = r.tests[i];
-    os << std::left << std::setw(6) << numbers[i] << std::right << std::setw(6) << points_text(t.score) << " / "
+    os << std::left << std::setw(6) << numbers[i] << std::right << std::setw(6) << score_text(t.score) << " / "
        << std::left << std::setw(5) << points_text(t.spec.points) << std::setw(7) << t.status << t.spec.name;
     if (t.mistake) os << "  [" << *t.mistake << "]";
     os << "\n";
   }
-  os << "total " << points_text(std::round(score * 100) / 100) << " / " << points_text(max) << " (" << r.sandbox
+  os << "total " << score_text(score) << " / " << points_text(max) << " (" << r.sandbox
      << " sandbox, " << std::fixed << std::setprecision(1) << r.execution_time << " s)\n"
      << std::defaultfloat;
   if (!r.missing_files.empty()) {
