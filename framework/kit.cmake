@@ -49,13 +49,15 @@ function(kit_include_dirs assignment out)
   set(${out} ${result} PARENT_SCOPE)
 endfunction()
 
-# kit_assignment(<name> TASKS <files...> [UPSTREAM <assignments...>] [APP <main.cpp>] [FILLS_TRIANGLES])
+# kit_assignment(<name> TASKS <files...> [UPSTREAM <assignments...>] [APP <main.cpp>] [FILLS_TRIANGLES]
+#                [SCENES])
+# SCENES: the app takes --scene FILE (links kit_scene; docs/scenes.md).
 # The public tests are not programs of the build: they are the grader's test files marked
 # "visible" (grader/tests/<name>/), run with `build/bin/grader selftest <name>`.
 # FILLS_TRIANGLES: the assignment's tasks define rst::rasterizer::rasterize_triangle*; without it
 # (and without an upstream that does) the app links framework/fill_not_linked.cpp instead.
 function(kit_assignment name)
-  cmake_parse_arguments(ARG "FILLS_TRIANGLES" "APP" "TASKS;UPSTREAM" ${ARGN})
+  cmake_parse_arguments(ARG "FILLS_TRIANGLES;SCENES" "APP" "TASKS;UPSTREAM" ${ARGN})
   set_property(GLOBAL APPEND PROPERTY KIT_ASSIGNMENTS ${name})
   set_property(GLOBAL PROPERTY KIT_${name}_TASKS ${ARG_TASKS})
   set_property(GLOBAL PROPERTY KIT_${name}_UPSTREAM ${ARG_UPSTREAM})
@@ -91,6 +93,9 @@ function(kit_assignment name)
     if(ARG_APP)
       add_executable(${name}${suffix} ${ARG_APP})
       target_link_libraries(${name}${suffix} PRIVATE ${objects} kit_framework)
+      if(ARG_SCENES)
+        target_link_libraries(${name}${suffix} PRIVATE kit_scene)
+      endif()
     endif()
   endforeach()
 endfunction()
