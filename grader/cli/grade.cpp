@@ -71,6 +71,14 @@ test_result failed(const test_spec& spec, const std::string& output) {
 
 }  // namespace
 
+std::vector<test_spec> load_assignment_tests(const manifest& kit, const std::string& assignment,
+                                             const std::vector<fs::path>& extra_test_dirs) {
+  std::vector<fs::path> dirs;
+  if (fs::is_directory(kit.tests_dir(assignment))) dirs.push_back(kit.tests_dir(assignment));
+  dirs.insert(dirs.end(), extra_test_dirs.begin(), extra_test_dirs.end());
+  return load_tests(dirs, assignment);
+}
+
 grading_context prepare_grading(const manifest& kit, const std::string& assignment,
                                 const std::vector<fs::path>& extra_test_dirs, int jobs, const sandbox& box,
                                 std::ostream* log, const test_filter& selected) {
@@ -80,10 +88,7 @@ grading_context prepare_grading(const manifest& kit, const std::string& assignme
   context.box = &box;
   context.tools = make_toolchain(kit);
 
-  std::vector<fs::path> dirs;
-  if (fs::is_directory(kit.tests_dir(assignment))) dirs.push_back(kit.tests_dir(assignment));
-  dirs.insert(dirs.end(), extra_test_dirs.begin(), extra_test_dirs.end());
-  std::vector<test_spec> specs = load_tests(dirs, assignment);
+  std::vector<test_spec> specs = load_assignment_tests(kit, assignment, extra_test_dirs);
   if (specs.empty())
     throw spec_error("no tests for " + assignment + " (looked in " + kit.tests_dir(assignment).string() + ")");
   if (selected) {

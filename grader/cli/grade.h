@@ -41,6 +41,10 @@ struct grading_context {
   std::vector<prepared_test> tests;
 };
 
+// The assignment's tests: grader/tests/<a>/ (when it exists) plus the extra folders, in that order.
+std::vector<test_spec> load_assignment_tests(const manifest& kit, const std::string& assignment,
+                                             const std::vector<std::filesystem::path>& extra_test_dirs);
+
 // Which of the loaded tests to grade (all of them when empty).
 using test_filter = std::function<bool(const test_spec&)>;
 

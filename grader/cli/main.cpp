@@ -121,10 +121,7 @@ int main(int argc, char** argv) {
       if (!assignment.empty()) kit.assignment(assignment);
       for (const auto& [name, a] : kit.assignments) {
         if (!assignment.empty() && name != assignment) continue;
-        std::vector<fs::path> dirs;
-        if (fs::is_directory(kit.tests_dir(name))) dirs.push_back(kit.tests_dir(name));
-        dirs.insert(dirs.end(), extra.begin(), extra.end());
-        const std::vector<test_spec> tests = load_tests(dirs, name);
+        const std::vector<test_spec> tests = load_assignment_tests(kit, name, extra);
         double bonus = 0;
         for (const test_spec& t : tests) bonus += t.bonus ? t.points : 0;
         std::cout << name << ": " << tests.size() << " tests, " << points_text(max_points(tests)) << " points";
@@ -157,11 +154,9 @@ int main(int argc, char** argv) {
     }
     if (*rubric_cmd) {
       kit.assignment(assignment);
-      std::vector<fs::path> dirs = {kit.tests_dir(assignment)};
-      dirs.insert(dirs.end(), extra.begin(), extra.end());
       const rubric r = load_rubric(kit.root / "grader" / "rubrics" / (assignment + ".json"));
       const std::string section =
-          rubric_begin_marker(assignment) + "\n\n" + rubric_markdown(r, load_tests(dirs, assignment), assignment) + "\n";
+          rubric_begin_marker(assignment) + "\n\n" + rubric_markdown(r, load_assignment_tests(kit, assignment, extra), assignment) + "\n";
       if (check && handout.empty()) throw std::invalid_argument("rubric --check needs --handout FILE");
       if (handout.empty()) {
         std::cout << section;

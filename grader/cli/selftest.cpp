@@ -47,9 +47,7 @@ int run_selftest(const manifest& kit, const selftest_options& options, const san
   }
 
   const auto is_public = [](const test_spec& t) { return t.visibility == visibility::visible; };
-  std::vector<fs::path> dirs = {kit.tests_dir(options.assignment)};
-  dirs.insert(dirs.end(), options.extra_test_dirs.begin(), options.extra_test_dirs.end());
-  const std::vector<test_spec> all = load_tests(dirs, options.assignment);
+  const std::vector<test_spec> all = load_assignment_tests(kit, options.assignment, options.extra_test_dirs);
   for (const std::string& id : options.test_ids) {
     if (std::none_of(all.begin(), all.end(), [&](const test_spec& t) { return t.id == id && is_public(t); }))
       throw std::invalid_argument("--test " + id + ": not a public test of " + options.assignment +

@@ -208,8 +208,14 @@ TEST_CASE("selftest: the reference passes every public test, the stubs fail ever
     for (const json& t : failed["tests"]) {
       INFO(t["name"]);
       CHECK(t["status"] == (is_build_test(t) ? "passed" : "failed"));
-      // Each failure is printed with its feedback.
-      if (!is_build_test(t)) CHECK(stubs.out.find("FAILED ") != std::string::npos);
+      // Each failure is printed, by name, with its feedback.
+      if (!is_build_test(t)) {
+        const std::string heading = ": " + t["name"].get<std::string>() + "\n";
+        const size_t at = stubs.out.find(heading);
+        REQUIRE(at != std::string::npos);
+        CHECK(stubs.out.rfind("FAILED ", at) != std::string::npos);
+        CHECK(stubs.out.compare(at + heading.size(), 4, "    ") == 0);  // the indented feedback follows
+      }
     }
   }
 }
