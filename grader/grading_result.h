@@ -26,6 +26,7 @@ struct grading_result {
   std::vector<std::string> unknown_files;  // in the submission, ignored
   std::vector<std::string> missing_files;  // task files not in it: the untouched stub was used
   std::string build_log;                   // compiler output (trimmed)
+  std::string unreadable;                  // why the submission could not be read (empty when it was)
   bool build_ok = false;
   std::string sandbox;                     // "bubblewrap" or "rlimits"
   double execution_time = 0;               // seconds, the whole grading

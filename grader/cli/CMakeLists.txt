@@ -15,6 +15,7 @@ add_library(grader_cli STATIC
   export_kit.cpp
   grade.cpp
   gradebook.cpp
+  gradescope_package.cpp
   intake.cpp
   job_pool.cpp
   kit_scan.cpp

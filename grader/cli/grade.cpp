@@ -177,7 +177,8 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   try {
     staged = intake(submission, kit, assignment, staging, scratch, box);
   } catch (const submission_error& e) {
-    result.build_log = std::string("The submission could not be read: ") + e.what();
+    result.unreadable = e.what();
+    result.build_log = "The submission could not be read: " + result.unreadable;
     for (const prepared_test& t : context.tests) result.tests.push_back(failed(t.spec, result.build_log));
     result.execution_time = seconds_since(start);
     return result;

@@ -1,5 +1,5 @@
 // build/bin/grader: grades submissions of the kit's assignments (docs/grader.md).
-//   grader grade <assignment> <submission> [--out DIR] [--tests DIR]... [--jobs N]
+//   grader grade <assignment> <submission> [--out DIR] [--tests DIR]... [--jobs N] [--format F]
 //   grader batch <assignment> <folder> --out DIR [--jobs N] [--force] [--tests DIR]...
 //   grader reference <assignment> [--tests DIR]...
 //   grader list [<assignment> [--tests DIR]...]
@@ -64,6 +64,10 @@ int main(int argc, char** argv) {
   grade->add_option("--out", out_dir, "Where results.json, report.html and images/ go")->capture_default_str();
   grade->add_option("--tests", test_dirs, "A further folder of test files (repeatable)");
   grade->add_option("--jobs", jobs, "Parallel compiles and runs")->check(CLI::Range(1, 64));
+  std::string format = "gradescope";
+  grade->add_option("--format", format, "results.json for gradescope or prairielearn")
+      ->check(CLI::IsMember({"gradescope", "prairielearn"}))
+      ->capture_default_str();
 
   CLI::App* batch = app.add_subcommand("batch", "Grade every submission in a folder, resumably");
   batch->add_option("assignment", assignment)->required();
@@ -205,7 +209,8 @@ int main(int argc, char** argv) {
       const grading_context context = prepare_grading(kit, assignment, extra, jobs, box, &std::cerr);
       const fs::path out = out_dir;
       const std::unique_ptr<temp_dir> work = make_work_dir();
-      const grading_result r = grade_into(context, submission, submission, out, work->path(), jobs);
+      const grading_result r = grade_into(context, submission, submission, out, work->path(), jobs,
+                                          format == "prairielearn" ? results_format::prairielearn : results_format::gradescope);
       print_result_table(std::cout, r, *context.assignment, out);
       return 0;
     }

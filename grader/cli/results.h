@@ -25,7 +25,11 @@ std::string submission_summary(const grading_result& result);
 
 nlohmann::json results_json(const grading_result& result, const assignment_info& assignment);
 
-// Writes <out>/results.json atomically.
-void write_results(const std::filesystem::path& out, const grading_result& result, const assignment_info& assignment);
+// The format of results.json: Gradescope's (above) or PrairieLearn's (prairielearn_results.h).
+enum class results_format { gradescope, prairielearn };
+
+// Writes <out>/results.json atomically, in the given format.
+void write_results(const std::filesystem::path& out, const grading_result& result, const assignment_info& assignment,
+                   results_format format = results_format::gradescope);
 
 }  // namespace grader

@@ -28,7 +28,7 @@ void remove_leftovers(const fs::path& out_dir) {
 }
 
 grading_result grade_into(const grading_context& context, const fs::path& submission, const std::string& label,
-                          const fs::path& out_dir, const fs::path& work_base, int jobs) {
+                          const fs::path& out_dir, const fs::path& work_base, int jobs, results_format format) {
   static std::atomic<unsigned> counter{0};
   make_folder(out_dir);
   remove_leftovers(out_dir);
@@ -52,7 +52,7 @@ grading_result grade_into(const grading_context& context, const fs::path& submis
     fs::remove_all(images_tmp, error);
   }
   write_report(out_dir, result, *context.assignment);
-  write_results(out_dir, result, *context.assignment);
+  write_results(out_dir, result, *context.assignment, format);
   return result;
 }
 

@@ -8,12 +8,14 @@
 #include <string>
 
 #include "grade.h"
+#include "results.h"
 
 namespace grader {
 
 grading_result grade_into(const grading_context& context, const std::filesystem::path& submission,
                           const std::string& label, const std::filesystem::path& out_dir,
-                          const std::filesystem::path& work_base, int jobs);
+                          const std::filesystem::path& work_base, int jobs,
+                          results_format format = results_format::gradescope);
 
 // Leftovers of a killed run in a results folder: temporary files and image folders.
 void remove_leftovers(const std::filesystem::path& out_dir);
