@@ -37,6 +37,8 @@ endforeach()
 # The grader builds in the student kit too (grader export-kit, no reference/): there it runs only
 # `grader selftest`, on the expected outputs shipped with the kit.
 add_subdirectory(grader)
-if(KIT_HAS_REFERENCE)
+# The project's tests: the instructor's repository only (not the student kit, not the Gradescope
+# package, which has reference/ but builds only the grader).
+if(KIT_HAS_REFERENCE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   add_subdirectory(tests)
 endif()

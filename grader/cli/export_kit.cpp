@@ -13,21 +13,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// What the kit takes from the repository, besides the public tests and their expected outputs.
-const std::vector<std::string> kit_files = {"CMakeLists.txt", "setup.sh", ".gitignore"};
-const std::vector<std::string> kit_trees = {"framework", "assignments", "scenes", "grader", "docs/accuracy"};
+// What the build takes from the repository (the grader's sources build in kit mode without
+// reference/); the Gradescope package takes the same (gradescope_package.h).
+const std::vector<std::string> build_files = {"CMakeLists.txt"};
+const std::vector<std::string> build_trees = {"framework", "assignments", "grader"};
+// What the kit takes besides, and besides the public tests and their expected outputs.
+const std::vector<std::string> kit_files = {"setup.sh", ".gitignore"};
+const std::vector<std::string> kit_trees = {"scenes", "docs/accuracy"};
 // The handouts link accuracy.md (and its figures in docs/accuracy/), scenes.md links effects.md.
 const std::vector<std::string> kit_docs = {"students.md", "conventions.md", "scenes.md", "course_defects.md",
                                            "accuracy.md", "effects.md"};
-// Inside the trees: what is instructors' only (grader/tests/ is exported test by test, below).
-const std::vector<std::string> left_out = {"grader/tests", "grader/samples", "grader/expected", "grader/kit_readme.md"};
+// Inside the trees: what is instructors' only (grader/tests/ is exported test by test, below;
+// grader/gradescope/ holds the Gradescope package's scripts).
+const std::vector<std::string> left_out = {"grader/tests", "grader/samples", "grader/expected", "grader/kit_readme.md",
+                                           "grader/gradescope"};
 // The kit's front page (the repository's README.md is the instructor's).
 constexpr const char* kit_readme = "grader/kit_readme.md";
-
-void copy_into(const fs::path& from, const fs::path& to) {
-  make_folder(to.parent_path());
-  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
-}
 
 bool is_left_out(const std::string& relative) {
   for (const std::string& path : left_out) {
@@ -36,14 +37,14 @@ bool is_left_out(const std::string& relative) {
   return false;
 }
 
-void copy_tree(const fs::path& root, const std::string& tree, const fs::path& dir) {
-  for (auto it = fs::recursive_directory_iterator(root / tree); it != fs::recursive_directory_iterator(); ++it) {
-    const std::string relative = fs::relative(it->path(), root).generic_string();
-    if (it->path().filename().string().rfind(".", 0) == 0 || is_left_out(relative)) {
-      if (it->is_directory()) it.disable_recursion_pending();
-      continue;
-    }
-    if (!it->is_symlink() && it->is_regular_file()) copy_into(it->path(), dir / relative);
+void list_files(const fs::path& root, const std::vector<std::string>& names, const std::vector<std::string>& trees,
+                std::vector<std::string>& files) {
+  for (const std::string& file : names) {
+    if (fs::exists(root / file)) files.push_back(file);
+  }
+  for (const std::string& tree : trees) {
+    const std::vector<std::string> in_tree = tree_files(root, tree);
+    files.insert(files.end(), in_tree.begin(), in_tree.end());
   }
 }
 
@@ -59,6 +60,30 @@ void ship_outputs(const fs::path& from, const fs::path& to, std::set<std::string
 
 }  // namespace
 
+std::vector<std::string> tree_files(const fs::path& root, const std::string& tree) {
+  std::vector<std::string> files;
+  for (auto it = fs::recursive_directory_iterator(root / tree); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string relative = fs::relative(it->path(), root).generic_string();
+    if (it->path().filename().string().rfind(".", 0) == 0 || is_left_out(relative)) {
+      if (it->is_directory()) it.disable_recursion_pending();
+      continue;
+    }
+    if (!it->is_symlink() && it->is_regular_file()) files.push_back(relative);
+  }
+  return files;
+}
+
+void copy_into(const fs::path& from, const fs::path& to) {
+  make_folder(to.parent_path());
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+
+std::vector<std::string> build_source_files(const fs::path& root) {
+  std::vector<std::string> files;
+  list_files(root, build_files, build_trees, files);
+  return files;
+}
+
 kit_export export_kit(const manifest& kit, const fs::path& dir, int jobs, const sandbox& box, std::ostream* log) {
   if (!kit.has_reference)
     throw std::invalid_argument("export-kit runs in the instructor's repository (this build has no reference/)");
@@ -69,10 +94,9 @@ kit_export export_kit(const manifest& kit, const fs::path& dir, int jobs, const 
   result.dir = dir;
   make_folder(dir);
 
-  for (const std::string& file : kit_files) {
-    if (fs::exists(kit.root / file)) copy_into(kit.root / file, dir / file);
-  }
-  for (const std::string& tree : kit_trees) copy_tree(kit.root, tree, dir);
+  std::vector<std::string> files = build_source_files(kit.root);
+  list_files(kit.root, kit_files, kit_trees, files);
+  for (const std::string& file : files) copy_into(kit.root / file, dir / file);
   for (const std::string& doc : kit_docs) copy_into(kit.root / "docs" / doc, dir / "docs" / doc);
   copy_into(kit.root / kit_readme, dir / "README.md");
 

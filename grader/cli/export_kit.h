@@ -30,6 +30,19 @@ struct kit_export {
   std::vector<kit_leak> leaks;                      // empty for a kit fit to hand out
 };
 
+// The files the kit's build needs (CMakeLists.txt, framework/, assignments/, the grader's sources
+// without its tests, samples and scripts), relative to the repository `root`: what the student kit
+// and the Gradescope package (gradescope_package.h) both hold.
+std::vector<std::string> build_source_files(const std::filesystem::path& root);
+
+// The regular files under root/tree, relative to `root`, without hidden files (.git, ...) and
+// without the folders the kit never holds (grader/tests/, grader/samples/, grader/expected/,
+// grader/gradescope/).
+std::vector<std::string> tree_files(const std::filesystem::path& root, const std::string& tree);
+
+// Copies a file, creating the folders above `to`.
+void copy_into(const std::filesystem::path& from, const std::filesystem::path& to);
+
 // Writes the kit into `dir` (absent or empty). Throws std::invalid_argument outside the
 // instructor's repository or for a non-empty `dir`.
 kit_export export_kit(const manifest& kit, const std::filesystem::path& dir, int jobs, const sandbox& box,

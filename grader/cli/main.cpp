@@ -7,6 +7,7 @@
 //   grader rubric <assignment> [--handout FILE [--check]]
 //   grader selftest <assignment> [<submission>] [--task ID]... [--test ID]... [--out DIR]
 //   grader export-kit <dir> [--jobs N]
+//   grader package gradescope <assignment> [-o autograder.zip]
 // Exit status: 0 when grading completed (whatever the score), 2 for a usage error, 3 when the
 // grader itself failed (its reference side, a test file, the sandbox). selftest alone answers 1
 // when a public test failed. In the student kit (no reference/) only list, rubric and selftest run.
@@ -22,6 +23,7 @@
 #include "evaluation.h"
 #include "export_kit.h"
 #include "grade.h"
+#include "gradescope_package.h"
 #include "manifest.h"
 #include "reference_cache.h"
 #include "points_text.h"
@@ -117,6 +119,14 @@ int main(int argc, char** argv) {
   export_cmd->add_option("dir", kit_dir, "An absent or empty folder")->required();
   export_cmd->add_option("--jobs", jobs, "Parallel compiles and runs")->check(CLI::Range(1, 64));
 
+  std::string zip_path = "autograder.zip";
+  CLI::App* package = app.add_subcommand("package", "Package an assignment's autograder for a grading service");
+  package->require_subcommand(1);
+  CLI::App* gradescope = package->add_subcommand(
+      "gradescope", "Gradescope's autograder zip: setup.sh, run_autograder, the sources, reference and tests");
+  gradescope->add_option("assignment", assignment)->required();
+  gradescope->add_option("-o,--output", zip_path, "The zip to write (replaced)")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -193,6 +203,13 @@ int main(int argc, char** argv) {
       throw std::invalid_argument(
           "this is the student kit: it has no reference solutions and no hidden tests, so only selftest, list and "
           "rubric run here (grader selftest <assignment>)");
+    }
+    if (*gradescope) {
+      const gradescope_package p = package_gradescope(kit, assignment, zip_path);
+      std::cout << "Gradescope autograder for " << assignment << ": " << p.zip.string() << ", " << p.files
+                << " files, " << std::fixed << std::setprecision(2) << double(p.zip_bytes) / (1 << 20)
+                << " MiB (docs/instructors.md, \"Gradescope\")\n";
+      return 0;
     }
     if (*selftest) assignment = self.assignment;
     if (!*export_cmd) kit.assignment(assignment);  // a usage error when unknown
