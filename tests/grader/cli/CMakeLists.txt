@@ -14,6 +14,7 @@ add_executable(grader_cli_tests
   gradescope_schema.cpp
   intake_tests.cpp
   output_tests.cpp
+  prairielearn_schema.cpp
   sandbox_tests.cpp
   test_zip.cpp)
 target_link_libraries(grader_cli_tests PRIVATE grader_cli grader_evaluation kit_catch_main)
@@ -25,15 +26,18 @@ add_dependencies(grader_cli_tests hostile_program kit_framework)
 catch_discover_tests(grader_cli_tests TEST_PREFIX "grader/cli/" PROPERTIES LABELS "grader")
 
 # Whole gradings through build/bin/grader.
-add_executable(grader_grading_tests grading_tests.cpp gradescope_schema.cpp)
+add_executable(grader_grading_tests grading_tests.cpp gradescope_schema.cpp prairielearn_schema.cpp)
 target_link_libraries(grader_grading_tests PRIVATE grader_cli kit_catch_main)
 target_compile_definitions(grader_grading_tests PRIVATE
   GRADER_EXE="$<TARGET_FILE:grader>"
   GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json")
 add_dependencies(grader_grading_tests grader)
-# Allocating without bound cannot be tested under the sanitizers' build (run_tests.sh skips the
-# label no_asan there): the sanitizers need terabytes of address space and the memory limit of
-# that build is their own.
+# Tagged [no_asan] (run_tests.sh skips the label no_asan in the sanitizers' build):
+# - allocating without bound: the sanitizers need terabytes of address space and the memory limit
+#   of that build is their own;
+# - the reference's full marks and the samples' scores through the whole grader: what they score
+#   does not depend on the build, and under ASan they took 13 of CI's minutes. The sanitizers
+#   still run the grader on the reference (selftest), the stubs, every hostile program and batch.
 catch_discover_tests(grader_grading_tests TEST_PREFIX "grader/cli/" TEST_SPEC "~[no_asan]"
                      PROPERTIES LABELS "grader" TIMEOUT 900)
 catch_discover_tests(grader_grading_tests TEST_PREFIX "grader/cli/" TEST_SPEC "[no_asan]"

@@ -145,7 +145,7 @@ bool landlock_works() { return grader::landlock_ruleset::abi() > 0; }
 
 }  // namespace
 
-TEST_CASE("grading: the reference's task files score full marks", "[grading]") {
+TEST_CASE("grading: the reference's task files score full marks", "[grading][no_asan]") {
   for (const std::string a : {"a0", "a1", "a2", "a3"}) {
     INFO(a);
     grader::temp_dir dir("grading-test-");
@@ -301,7 +301,7 @@ promise read_promise(const fs::path& readme, const std::vector<std::string>& ids
 
 }  // namespace
 
-TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][samples]") {
+TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][samples][no_asan]") {
   for (const std::string a : {"a0", "a1", "a2", "a3"}) {
     const fs::path samples = kit().root / "grader" / "samples" / a;
     if (!fs::is_directory(samples)) continue;

@@ -5,6 +5,11 @@
 # Drivers for the samples and the stubs, one per set of tasks a test names (the tasks from the
 # sample, every other task file from reference/), as the grader links them:
 #   <variant dir>/<a>_<sample>_<tasks joined by '-'>
+#
+# The sanitizer build (KIT_SANITIZE) builds no variants and registers none of the tests that
+# run them (tagged [variants]): what a sample or the stubs score does not depend on the build,
+# and the Release build checks it; compiling and running some 90 variants under ASan cost CI a
+# quarter of an hour. The reference's drivers still run every test file under the sanitizers.
 find_package(nlohmann_json 3 REQUIRED)  # imported targets are per directory
 
 set(task_sets_a0 A0T1 A0T2 A0T3 A0T4 A0T5 A0T6 A0T7)
@@ -13,7 +18,14 @@ set(task_sets_a2 A2T1 A2T2 A2T3)
 set(task_sets_a3 A3T1 A3T2 A3T3 A3T4 A3T5 A3T6)
 
 set(variants "")
-foreach(assignment a0 a1 a2 a3)
+if(KIT_SANITIZE)
+  set(variant_assignments "")
+  set(variant_tests TEST_SPEC "~[variants]")
+else()
+  set(variant_assignments a0 a1 a2 a3)
+  set(variant_tests "")  # every test
+endif()
+foreach(assignment IN LISTS variant_assignments)
   file(GLOB samples LIST_DIRECTORIES true RELATIVE ${KIT_ROOT}/grader/samples/${assignment}
        ${KIT_ROOT}/grader/samples/${assignment}/*)
   set(folders "")
@@ -53,7 +65,8 @@ target_compile_definitions(grader_evaluation_tests PRIVATE
   A3_DRIVER="$<TARGET_FILE:a3_driver_reference>")
 add_dependencies(grader_evaluation_tests a0_driver_reference a1_driver_reference a2_driver_reference a3_driver_reference
                  ${variants})
-catch_discover_tests(grader_evaluation_tests TEST_PREFIX "grader/" PROPERTIES LABELS "grader")
+catch_discover_tests(grader_evaluation_tests TEST_PREFIX "grader/" ${variant_tests}
+                     PROPERTIES LABELS "grader")
 
 # The drivers' scene code with the reference tasks (a2_tasks_reference includes A1's).
 add_executable(grader_driver_tests driver_tests.cpp)

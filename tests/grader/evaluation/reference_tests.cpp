@@ -30,7 +30,7 @@ TEST_CASE("the reference scores full marks on every test, and its mistake models
   }
 }
 
-TEST_CASE("the untouched stubs score nothing on any test: every test can fail", "[grader][reference]") {
+TEST_CASE("the untouched stubs score nothing on any test: every test can fail", "[grader][reference][variants]") {
   for (const std::string& a : assignments()) {
     temp_dir dir("stubs_" + a);
     for (const grader::test_spec& t : tests_of(a)) {

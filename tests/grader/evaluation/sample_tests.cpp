@@ -62,7 +62,7 @@ TEST_CASE("every sample folder has its expectations, a README and only task file
     }
 }
 
-TEST_CASE("each sample loses exactly the tests of its mistake, and they name it", "[grader][samples]") {
+TEST_CASE("each sample loses exactly the tests of its mistake, and they name it", "[grader][samples][variants]") {
   for (const std::string& a : assignments()) {
     temp_dir dir("samples_" + a);
     const std::vector<grader::test_spec> tests = tests_of(a);
