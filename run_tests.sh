@@ -17,7 +17,8 @@ trap 'rm -rf "$logs"' EXIT
 #           backend leaves in libdbus and libfontconfig (code we don't own) and turns the exit status
 #           after Escape into 1. The keys and pictures themselves pass under the sanitizers, and the
 #           apps' command-line modes run under ASan/UBSan in the other "apps" tests.
-#   no_asan for any other test that cannot run under the sanitizers (say why where it is declared).
+#   no_asan for any other test that cannot run under the sanitizers, or whose result does not depend
+#           on the build and that would cost CI many minutes there (say why where it is declared).
 asan_exclude='^(window|no_asan)$'
 
 total_passed=0
