@@ -224,16 +224,16 @@ inline int highest_bit(uint32_t m) {
 #if defined(__SSE2__)
 class narrow_row {
  public:
-  narrow_row(const edge (&e)[3], int64_t X, int64_t Y) {
+  // Edge k is c[k] at the first centre, steps by s[k] a column right and by up[k] a row up.
+  narrow_row(const int32_t (&c)[3], const int32_t (&s)[3], const int32_t (&step_up)[3]) {
     for (int k = 0; k < 3; ++k) {
-      const int32_t c = int32_t(e[k].at(X, Y)), s = int32_t(e[k].a * exact::unit);
       // (0, s, 2s, 3s) from one broadcast, by shifting whole lanes: no scalar inserts.
-      const __m128i step = _mm_set1_epi32(s);
+      const __m128i step = _mm_set1_epi32(s[k]);
       const __m128i ramp = _mm_add_epi32(_mm_add_epi32(_mm_slli_si128(step, 4), _mm_slli_si128(step, 8)),
                                          _mm_slli_si128(step, 12));
-      lo[k] = _mm_add_epi32(_mm_set1_epi32(c), ramp);
+      lo[k] = _mm_add_epi32(_mm_set1_epi32(c[k]), ramp);
       hi[k] = _mm_add_epi32(lo[k], _mm_slli_epi32(step, 2));
-      up[k] = _mm_set1_epi32(int32_t(e[k].b * exact::unit));
+      up[k] = _mm_set1_epi32(step_up[k]);
     }
   }
   // Lanes are inside when the sign bit of e0 | e1 | e2 is clear.
@@ -252,11 +252,10 @@ class narrow_row {
 #else
 class narrow_row {
  public:
-  narrow_row(const edge (&e)[3], int64_t X, int64_t Y) {
+  narrow_row(const int32_t (&c)[3], const int32_t (&s)[3], const int32_t (&step_up)[3]) {
     for (int k = 0; k < 3; ++k) {
-      const int32_t c = int32_t(e[k].at(X, Y)), s = int32_t(e[k].a * exact::unit);
-      for (int i = 0; i < 8; ++i) v[k][i] = c + i * s;
-      up[k] = int32_t(e[k].b * exact::unit);
+      for (int i = 0; i < 8; ++i) v[k][i] = c[k] + i * s[k];
+      up[k] = step_up[k];
     }
   }
   uint32_t covered4() const { return covered(4); }
@@ -276,6 +275,31 @@ class narrow_row {
 };
 #endif
 
+// The edge functions of e in 32 bits at the centres of a row starting at (X, Y), grid units.
+inline narrow_row narrow_row_at(const edge (&e)[3], int64_t X, int64_t Y) {
+  int32_t c[3], s[3], up[3];
+  for (int k = 0; k < 3; ++k) {
+    c[k] = int32_t(e[k].at(X, Y));
+    s[k] = int32_t(e[k].a * exact::unit);
+    up[k] = int32_t(e[k].b * exact::unit);
+  }
+  return narrow_row(c, s, up);
+}
+
+// span(y, x_begin, x_end) for the covered centres of each row of the pixels [x0, x1) x [y0, y1)
+// (non-empty, in the image, x1 - x0 <= 8), row at the centres of pixels x0 .. of row y0.
+template <class Span>
+void for_each_narrow_row_span(narrow_row row, int x0, int x1, int y0, int y1, Span& span) {
+  const uint32_t lanes = (1u << (x1 - x0)) - 1;
+  if (x1 - x0 <= 4) {
+    for (int y = y0; y < y1; ++y, row.next())
+      if (const uint32_t m = row.covered4() & lanes) span(y, x0 + lowest_bit(m), x0 + highest_bit(m) + 1);
+  } else {
+    for (int y = y0; y < y1; ++y, row.next())
+      if (const uint32_t m = row.covered8() & lanes) span(y, x0 + lowest_bit(m), x0 + highest_bit(m) + 1);
+  }
+}
+
 // span(y, x_begin, x_end) for the covered centres of each row of a narrow box b, clamped to the
 // image.
 template <class Span>
@@ -286,15 +310,8 @@ void for_each_narrow_span(const snapped_triangle& t, const pixel_box& b, int wid
   if (x0 >= x1 || y0 >= y1) return;
   edge e[3];
   make_edges(t, e);
-  narrow_row row(e, x0 * exact::unit + centre, y0 * exact::unit + centre);
-  const uint32_t lanes = (1u << (x1 - x0)) - 1;
-  if (x1 - x0 <= 4) {
-    for (int y = y0; y < y1; ++y, row.next())
-      if (const uint32_t m = row.covered4() & lanes) span(y, x0 + lowest_bit(m), x0 + highest_bit(m) + 1);
-  } else {
-    for (int y = y0; y < y1; ++y, row.next())
-      if (const uint32_t m = row.covered8() & lanes) span(y, x0 + lowest_bit(m), x0 + highest_bit(m) + 1);
-  }
+  for_each_narrow_row_span(narrow_row_at(e, x0 * exact::unit + centre, y0 * exact::unit + centre), x0, x1, y0, y1,
+                           span);
 }
 
 }  // namespace exact_detail

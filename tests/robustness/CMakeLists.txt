@@ -1,9 +1,10 @@
 # Hard cases of rasterization (label "robustness"); docs/robustness.md lists each case, the rule
 # that decides it and the figure measured here.
-#   robustness_coverage_tests   coverage by the exact core (framework/exact_raster.h)
+#   robustness_coverage_tests   coverage by the exact core (framework/exact_raster.h), and the batched
+#                               core (exact_raster_batch.h) against the one-triangle path
 #   robustness/llvmpipe_oracle  the same coverage against Mesa's llvmpipe, pixel for pixel
 #   raster_bench                a benchmark command, not a test (docs/performance.md)
-add_executable(robustness_coverage_tests coverage_tests.cpp)
+add_executable(robustness_coverage_tests coverage_tests.cpp batch_coverage_tests.cpp)
 target_include_directories(robustness_coverage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                              ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
 target_link_libraries(robustness_coverage_tests PRIVATE kit_framework kit_catch_main)

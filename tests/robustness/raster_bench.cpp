@@ -30,6 +30,7 @@
 #include "barycentric.h"
 #include "bench_clock.h"
 #include "exact_raster.h"
+#include "exact_raster_batch.h"
 #include "random_meshes.h"
 #ifdef KIT_HAVE_LLVMPIPE
 #include "llvmpipe_renderer.h"
@@ -99,22 +100,23 @@ struct depth_plane {
   float x0, y0, z0, dzdx, dzdy;
 };
 
+// The list's triangles set up four at a time (framework/exact_raster_batch.h).
 void draw_exact(const std::vector<screen_triangle>& triangles, image& img) {
-  for (const screen_triangle& t : triangles)
-    rst::for_each_covered_pixel(rst::exact_triangle(t[0], t[1], t[2]), size, size,
-                                [&](int x, int y) { write_pixel(img, x, y); });
+  rst::for_each_covered_pixel(triangles.data(), triangles.size(), size, size,
+                              [&](size_t, int x, int y) { write_pixel(img, x, y); });
 }
 
 void draw_exact(const std::vector<screen_triangle>& triangles, const std::vector<vertex_depths>& depths, image& img,
                 depth_image& depth) {
-  for (size_t i = 0; i < triangles.size(); ++i) {
-    const screen_triangle& t = triangles[i];
-    const depth_plane plane(t, depths[i]);
-    rst::for_each_covered_span(rst::exact_triangle(t[0], t[1], t[2]), size, size, [&](int y, int x0, int x1) {
-      const float z = plane.at(float(x0) + 0.5f, float(y) + 0.5f);
-      for (int x = x0; x < x1; ++x) test_and_write(img, depth, x, y, z + plane.dzdx * float(x - x0));
-    });
-  }
+  if (triangles.empty()) return;
+  // Each triangle's plane is set up at its first span.
+  size_t current = 0;
+  depth_plane plane(triangles[0], depths[0]);
+  rst::for_each_covered_span(triangles.data(), triangles.size(), size, size, [&](size_t i, int y, int x0, int x1) {
+    if (i != current) plane = depth_plane(triangles[i], depths[i]), current = i;
+    const float z = plane.at(float(x0) + 0.5f, float(y) + 0.5f);
+    for (int x = x0; x < x1; ++x) test_and_write(img, depth, x, y, z + plane.dzdx * float(x - x0));
+  });
 }
 
 // The course skeleton's way: float cross products per pixel centre over the bounding box. Inlined
