@@ -86,7 +86,7 @@ nlohmann::json prairielearn_results_json(const grading_result& result, const ass
     return {{"gradable", false},
             {"message", "The submission could not be read, so it was not graded (no attempt is used)."},
             {"format_errors", nlohmann::json::array({cut(result.unreadable)})},
-            {"output", cut(submission_summary(result))},
+            {"output", cut(result.build_log)},
             {"images", nlohmann::json::array()},
             {"tests", nlohmann::json::array()}};
   }

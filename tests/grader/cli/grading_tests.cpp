@@ -26,6 +26,7 @@
 #include "bench.h"
 #include "gradescope_schema.h"
 #include "landlock.h"
+#include "prairielearn_schema.h"
 #include "manifest.h"
 #include "process.h"
 #include "sandbox.h"
@@ -632,6 +633,24 @@ TEST_CASE("grading: a corrupt zip is graded zero with a clear message", "[gradin
   CHECK(summary.find("could not be read") != std::string::npos);
   CHECK(summary.find("not a readable zip file") != std::string::npos);
   for (const json& t : g.results["tests"]) CHECK(t["status"] == "failed");
+}
+
+// Release only: a0's grading takes 15 s in Release (the reference cached), more under the sanitizers.
+TEST_CASE("grading: --format prairielearn writes PrairieLearn's results.json", "[grading][prairielearn][no_asan]") {
+  grader::temp_dir dir("grading-test-");
+  const fs::path out = dir.path() / "out";
+  const grader::process_result run = run_grader({"grade", "a0", (kit().root / "grader/samples/a0/correct").string(),
+                                                 "--out", out.string(), "--jobs", "2", "--format", "prairielearn"});
+  INFO("grader said:\n" << run.out << run.err);
+  REQUIRE(run.exit_code == 0);
+  const json results = json::parse(grader::read_file(out / "results.json"));
+  const std::vector<std::string> errors = prairielearn_schema_errors(results);
+  for (const std::string& e : errors) UNSCOPED_INFO(e);
+  CHECK(errors.empty());
+  CHECK(results["gradable"] == true);
+  CHECK(results["score"] == 1);
+  CHECK(results["tests"].size() > 10);
+  CHECK(fs::exists(out / "report.html"));
 }
 
 TEST_CASE("grading: usage errors exit with status 2, and say why", "[grading]") {

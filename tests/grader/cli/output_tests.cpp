@@ -1,5 +1,5 @@
 // What the grader writes: results.json in Gradescope's format (checked by gradescope_schema.h,
-// which must itself catch a wrong file), report.html self-contained, gradebook.csv a table, and
+// which must itself catch a wrong file) and in PrairieLearn's (prairielearn_schema.h, the same), report.html self-contained, gradebook.csv a table, and
 // every file written atomically.
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -11,6 +11,8 @@
 #include "gradebook.h"
 #include "gradescope_schema.h"
 #include "manifest.h"
+#include "prairielearn_results.h"
+#include "prairielearn_schema.h"
 #include "reference_cache.h"
 #include "report.h"
 #include "results.h"
@@ -123,6 +125,123 @@ TEST_CASE("the schema check catches what Gradescope would reject", "[results]") 
   CHECK_FALSE(broken([](nlohmann::json& j) { j["grade"] = 1; }).empty());
   CHECK_FALSE(broken([](nlohmann::json& j) { j.erase("stdout_visibility"); }).empty());
   CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][0]["tags"] = "A2T1"; }).empty());
+}
+
+TEST_CASE("results.json for PrairieLearn: its fields, the same score as a fraction, hidden feedback left out",
+          "[results][prairielearn]") {
+  temp_dir dir("results-test-");
+  grading_result r = sample_result(tiny_png(dir.path()));
+  r.tests[1].spec.visibility = visibility::visible;  // its images are shown
+  write_results(dir.path(), r, a2(), results_format::prairielearn);
+  const std::string text = read_file(dir.path() / "results.json");
+  const nlohmann::json j = nlohmann::json::parse(text);
+  const std::vector<std::string> errors = prairielearn_schema_errors(j, max_points(r));
+  for (const std::string& e : errors) UNSCOPED_INFO(e);
+  CHECK(errors.empty());
+  CHECK(j["gradable"] == true);
+  CHECK(j["score"].get<double>() == Approx(3.5 / 7));  // total_score over max_points, as Gradescope's 3.5 of 7
+  CHECK(j["message"] == "a2: 3.5 of 7 points.");
+  REQUIRE(j["tests"].size() == 3);
+  CHECK(j["tests"][0]["points"] == 2);
+  CHECK(j["tests"][0]["max_points"] == 2);
+  CHECK(j["tests"][0]["output"] == "All 14 points right.");
+  CHECK(j["tests"][1]["points"] == 1.5);
+  CHECK(j["tests"][1]["description"] == "Test 2.1, task A2T2.");
+  CHECK(j["tests"][1]["message"] == "Failed: classic mistake recognised: depth_reversed.");
+  REQUIRE(j["tests"][1]["images"].size() == 3);
+  CHECK(j["tests"][1]["images"][0]["label"] == "Yours");
+  CHECK(j["tests"][1]["images"][2]["label"] == "Difference");
+  CHECK(j["tests"][1]["images"][0]["url"].get<std::string>().rfind("data:image/png;base64,iVBORw0KGgo", 0) == 0);
+  // A hidden test: its name and points, nothing of its feedback (PrairieLearn shows every field).
+  CHECK(j["tests"][2]["name"] == "A2T2 small");
+  CHECK(j["tests"][2]["output"] == "");
+  CHECK(j["tests"][2]["images"].empty());
+  CHECK(text.find("the hidden input") == std::string::npos);
+  const std::string summary = j["output"];
+  CHECK(summary.find("rasterize_triangle_msaa.cpp") != std::string::npos);
+  // Not visible on Gradescope until published: here, too, its score only.
+  grading_result later = r;
+  later.tests[1].spec.visibility = visibility::after_published;
+  const nlohmann::json l = prairielearn_results_json(later, a2());
+  CHECK(l["tests"][1]["images"].empty());
+  CHECK(l["tests"][1]["output"] == "");
+}
+
+TEST_CASE("results.json for PrairieLearn: bonus points never lift the score above 1; unreadable is not gradable",
+          "[results][prairielearn]") {
+  temp_dir dir("results-test-");
+  grading_result r = sample_result(tiny_png(dir.path()));
+  test_result bonus;
+  bonus.spec = spec("a2t2-extra", "A2T2 extra", "A2T2", 4, visibility::visible);
+  bonus.spec.bonus = true;
+  bonus.score = 4;
+  bonus.status = "passed";
+  r.tests.push_back(bonus);  // 7.5 points of 7 possible
+  const nlohmann::json j = prairielearn_results_json(r, a2());
+  CHECK(prairielearn_schema_errors(j, max_points(r)).empty());
+  CHECK(j["score"] == 1);
+  CHECK(j["tests"][3]["description"].get<std::string>().find("bonus") != std::string::npos);
+
+  grading_result unreadable = sample_result(tiny_png(dir.path()));
+  unreadable.unreadable = "not a readable zip file";
+  const nlohmann::json u = prairielearn_results_json(unreadable, a2());
+  CHECK(prairielearn_schema_errors(u).empty());
+  CHECK(u["gradable"] == false);
+  CHECK_FALSE(u.contains("score"));
+  CHECK(u["format_errors"] == nlohmann::json::array({"not a readable zip file"}));
+}
+
+TEST_CASE("results.json for PrairieLearn: images within the size budget, the rest named as left out",
+          "[results][prairielearn]") {
+  temp_dir dir("results-test-");
+  const fs::path big = dir.path() / "big.png";  // the bytes are only embedded, never decoded
+  std::ofstream(big, std::ios::binary) << std::string(100 * 1024, '\x89');
+  grading_result r = sample_result(tiny_png(dir.path()));
+  r.tests.clear();
+  for (int i = 0; i < 6; ++i) {
+    test_result t;
+    t.spec = spec("a2t2-" + std::to_string(i), "A2T2 picture " + std::to_string(i), "A2T2", 1, visibility::visible);
+    t.status = "failed";
+    t.images = {{big, big, big}};
+    r.tests.push_back(t);
+  }
+  const nlohmann::json j = prairielearn_results_json(r, a2());
+  CHECK(prairielearn_schema_errors(j).empty());
+  CHECK(j.dump().size() < kPrairieLearnImageBytes + 64 * 1024);
+  size_t shown = 0;
+  for (const nlohmann::json& t : j["tests"]) shown += t["images"].size();
+  CHECK(shown == 3);  // one triple of 3 x 137 KB of base64 fits in 600 KiB, two do not
+  CHECK(j["message"].get<std::string>().find("images of 5 comparisons are left out") != std::string::npos);
+}
+
+TEST_CASE("the PrairieLearn schema check catches what PrairieLearn's docs rule out", "[results][prairielearn]") {
+  temp_dir dir("results-test-");
+  grading_result r = sample_result(tiny_png(dir.path()));
+  r.tests[1].spec.visibility = visibility::visible;
+  const nlohmann::json good = prairielearn_results_json(r, a2());
+  REQUIRE(prairielearn_schema_errors(good, 7).empty());
+  const auto broken = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = good;
+    edit(j);
+    return prairielearn_schema_errors(j, 7);
+  };
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["score"] = 3.5; }).empty());   // points, not a fraction
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["score"] = 0.75; }).empty());  // not the tests' sum
+  CHECK_FALSE(broken([](nlohmann::json& j) { j.erase("score"); }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["gradable"] = "yes"; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][0]["points"] = 3; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][0]["points"] = -1; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][0]["max_points"] = "2"; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][0]["score"] = 2; }).empty());  // Gradescope's name
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][0].erase("name"); }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][1]["images"][0]["url"] = "images/a_yours.png"; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][1]["images"][0]["url"] = "data:image/png;base64,@@"; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][1]["images"][0] = "data:image/png;base64,iVBO"; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["tests"][1]["images"][0].erase("label"); }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["visibility"] = "visible"; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["format_errors"] = {"x"}; }).empty());
+  CHECK_FALSE(broken([](nlohmann::json& j) { j["output"] = std::string(1100 * 1000, 'x'); }).empty());
+  CHECK_FALSE(prairielearn_schema_errors(results_json(r, a2())).empty());  // Gradescope's file is not PrairieLearn's
 }
 
 TEST_CASE("report.html: self-contained, images embedded, student text escaped", "[report]") {
