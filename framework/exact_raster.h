@@ -39,10 +39,8 @@ inline constexpr int max_image_size = 16384;     // = 2^14, rst::rasterizer's li
 // A coordinate in pixels to grid units: round to nearest (ties to even, the default rounding
 // mode). Adding and subtracting 1.5 * 2^52 rounds a double below 2^51 in magnitude to an integer
 // in the current rounding mode, without a call into libm.
-inline int64_t snap(double pixels) {
-  constexpr double round_constant = 6755399441055744.0;
-  return int64_t((pixels * double(unit) + round_constant) - round_constant);
-}
+inline constexpr double round_constant = 6755399441055744.0;
+inline int64_t snap(double pixels) { return int64_t((pixels * double(unit) + round_constant) - round_constant); }
 }  // namespace exact
 
 // A counter-clockwise triangle with non-zero area, vertices in grid units.

@@ -12,7 +12,7 @@
 // (framework/exact_raster.h, docs/robustness.md), visited in the same order. On x86-64 four
 // triangles are validated, snapped and given their pixel box and 32-bit edge functions together,
 // one per SSE2 lane; a triangle that does not take the narrow path (a box more than 8 pixels wide
-// or 256 high, a vertex near or beyond the guard band, NaN or infinite) and the last few of the list
+// or 256 high, a vertex beyond the guard band, NaN or infinite) and the last few of the list
 // take the one-triangle path, which also throws for NaN and infinite vertices.
 namespace rst {
 
@@ -51,20 +51,22 @@ struct narrow_batch {
 };
 
 // One triangle's snapped vertices (x, y in the low two 32-bit lanes of v[k]), bounds and whether
-// every coordinate times 256 is below 2^29 in magnitude (false for NaN and infinities).
+// every coordinate is within the guard band, |x| <= 2^21 (false for NaN and infinities), as
+// exact_triangle tests it.
 struct snapped_lane {
   __m128i v[3], lo, hi;
   bool in_band;
 };
 
 inline snapped_lane snap_lane(const screen_vertices& t) {
-  const __m128d scale = _mm_set1_pd(double(exact::unit)), round = _mm_set1_pd(6755399441055744.0);
-  const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(INT64_MAX)), band = _mm_set1_pd(536870912.0);
+  const __m128d scale = _mm_set1_pd(double(exact::unit)), round = _mm_set1_pd(exact::round_constant);
+  const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(INT64_MAX));
+  const __m128d band = _mm_set1_pd(exact::guard_band * double(exact::unit));
   snapped_lane out;
   __m128d r[3], ok = _mm_castsi128_pd(_mm_set1_epi32(-1));
   for (int k = 0; k < 3; ++k) {
     const __m128d p = _mm_mul_pd(_mm_loadu_pd(t[k].data()), scale);  // exact: a power of two
-    ok = _mm_and_pd(ok, _mm_cmplt_pd(_mm_and_pd(p, magnitude), band));
+    ok = _mm_and_pd(ok, _mm_cmple_pd(_mm_and_pd(p, magnitude), band));
     r[k] = _mm_sub_pd(_mm_add_pd(p, round), round);  // exact::snap
     out.v[k] = _mm_cvtpd_epi32(r[k]);
   }
@@ -102,7 +104,8 @@ inline void set_up_narrow_batch(const screen_vertices* t, int width, int height,
 
   // Clamped to the image.
   const __m128i w = _mm_set1_epi32(width), h = _mm_set1_epi32(height);
-  const __m128i cx0 = _mm_and_si128(bx0, _mm_cmpgt_epi32(bx0, zero)), cy0 = _mm_and_si128(by0, _mm_cmpgt_epi32(by0, zero));
+  const __m128i cx0 = _mm_and_si128(bx0, _mm_cmpgt_epi32(bx0, zero)),
+                cy0 = _mm_and_si128(by0, _mm_cmpgt_epi32(by0, zero));
   const __m128i cx1 = select(_mm_cmpgt_epi32(bx1, w), w, bx1), cy1 = select(_mm_cmpgt_epi32(by1, h), h, by1);
 
   // Twice the area; clockwise triangles swap vertices 1 and 2.

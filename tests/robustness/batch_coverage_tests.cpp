@@ -1,9 +1,9 @@
 // The batched exact core (framework/exact_raster_batch.h) against the one-triangle path: the same
 // runs of covered pixels, triangle by triangle and in the same order, on random and adversarial
 // lists (shared edges, slivers, degenerate, huge, beyond the guard band, NaN and infinite).
-#include <catch2/catch.hpp>
 #include <algorithm>
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -33,7 +33,9 @@ visited one_at_a_time(const std::vector<screen_triangle>& list) {
   try {
     for (size_t i = 0; i < list.size(); ++i)
       rst::for_each_covered_span(rst::exact_triangle(list[i][0], list[i][1], list[i][2]), width, height,
-                                 [&](int y, int x0, int x1) { out.runs.push_back({long(i), y, x0, x1}); });
+                                 [&](int y, int x0, int x1) {
+                                   out.runs.push_back({long(i), y, x0, x1});
+                                 });
   } catch (const std::invalid_argument&) {
     out.threw = true;
   }
@@ -83,18 +85,30 @@ screen_triangle adversarial_triangle(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0, 30);
   const double x = std::floor(u(rng)) + 0.5, y = std::floor(u(rng)) + 0.5;
   switch (rng() % 12) {
-    case 0: return {Vector2d(x, y), Vector2d(x + 3, y + 3), Vector2d(x + 6, y + 6)};          // collinear
-    case 1: return {Vector2d(x, y), Vector2d(x, y), Vector2d(x + 2, y + 1)};                  // repeated
-    case 2: return {Vector2d(x, y), Vector2d(x + 5, y + 1.0 / 1024), Vector2d(x + 2, y)};     // zero after snapping
-    case 3: return {Vector2d(x - 0.5, y + 1.0 / 256), Vector2d(x + 6, y + 1.0 / 256), Vector2d(x + 2, y + 0.5)};  // sliver
-    case 4: return {Vector2d(x, y - 0.5), Vector2d(x + 4, y - 0.5), Vector2d(x + 1, y)};      // top edge on a row
-    case 5: return {Vector2d(-1e5, -1e5), Vector2d(1e5, -1e5 + u(rng)), Vector2d(x, 1e5)};   // huge
-    case 6: return {Vector2d(-1e9, y), Vector2d(1e9, y + 1), Vector2d(x, y + 3)};            // beyond the band
-    case 7: return {Vector2d(x, y), Vector2d(band, y), Vector2d(x, y + 2)};                   // on the band
-    case 8: return {Vector2d(x, y), Vector2d(std::nextafter(band, 0.0), y), Vector2d(x + 1, -band)};
-    case 9: return {Vector2d(x, y), Vector2d(x + 2, nan), Vector2d(x, y + 2)};
-    case 10: return {Vector2d(-inf, y), Vector2d(x + 2, y), Vector2d(x, y + 2)};
-    default: return {Vector2d(x + 2, y), Vector2d(x, y), Vector2d(x + 1, y + 3)};  // clockwise
+    case 0:
+      return {Vector2d(x, y), Vector2d(x + 3, y + 3), Vector2d(x + 6, y + 6)};  // collinear
+    case 1:
+      return {Vector2d(x, y), Vector2d(x, y), Vector2d(x + 2, y + 1)};  // repeated
+    case 2:
+      return {Vector2d(x, y), Vector2d(x + 5, y + 1.0 / 1024), Vector2d(x + 2, y)};  // zero after snapping
+    case 3:
+      return {Vector2d(x - 0.5, y + 1.0 / 256), Vector2d(x + 6, y + 1.0 / 256), Vector2d(x + 2, y + 0.5)};  // sliver
+    case 4:
+      return {Vector2d(x, y - 0.5), Vector2d(x + 4, y - 0.5), Vector2d(x + 1, y)};  // top edge on a row
+    case 5:
+      return {Vector2d(-1e5, -1e5), Vector2d(1e5, -1e5 + u(rng)), Vector2d(x, 1e5)};  // huge
+    case 6:
+      return {Vector2d(-1e9, y), Vector2d(1e9, y + 1), Vector2d(x, y + 3)};  // beyond the band
+    case 7:
+      return {Vector2d(x, y), Vector2d(band, y), Vector2d(x, y + 2)};  // on the band
+    case 8:
+      return {Vector2d(x, y), Vector2d(std::nextafter(band, 0.0), y), Vector2d(x + 1, -band)};
+    case 9:
+      return {Vector2d(x, y), Vector2d(x + 2, nan), Vector2d(x, y + 2)};
+    case 10:
+      return {Vector2d(-inf, y), Vector2d(x + 2, y), Vector2d(x, y + 2)};
+    default:
+      return {Vector2d(x + 2, y), Vector2d(x, y), Vector2d(x + 1, y + 3)};  // clockwise
   }
 }
 
