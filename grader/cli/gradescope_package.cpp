@@ -38,7 +38,11 @@ gradescope_package package_gradescope(const manifest& kit, const std::string& as
     ++files;
   };
   for (const std::string& file : build_source_files(kit.root)) take(kit.root / file, sources / file);
-  for (const std::string& file : tree_files(kit.root, "reference")) take(kit.root / file, sources / file);
+  // reference/ whole (the build configures every assignment's reference programs) and the scene
+  // files, which test files may name.
+  for (const char* tree : {"reference", "scenes"}) {
+    for (const std::string& file : tree_files(kit.root, tree)) take(kit.root / file, sources / file);
+  }
   // The assignment's tests, hidden ones included: exactly the files the grader loads.
   for (const test_spec& t : load_assignment_tests(kit, assignment, {})) {
     take(t.file, sources / fs::relative(t.file, kit.root));

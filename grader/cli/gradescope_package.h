@@ -11,8 +11,9 @@
 //                    when grading fails
 //   assignment       the assignment's name
 //   kit/             the sources the build needs (as the student kit's build: build_source_files),
-//                    all of reference/ (every assignment's programs are configured) and the
-//                    assignment's test files, hidden ones included. No build trees, no samples.
+//                    all of reference/ (every assignment's programs are configured), the scene
+//                    files (scenes/, which test files may name) and the assignment's test files,
+//                    hidden ones included. No build trees, no samples.
 // The scripts are grader/gradescope/; both take $AUTOGRADER_ROOT (default /autograder) so they can
 // run in a folder that stands in for /autograder.
 
