@@ -3,6 +3,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "atomic_file.h"
 #include "driver_run.h"
 #include "grade.h"
 #include "reference_cache.h"
@@ -26,9 +27,13 @@ const std::vector<std::string> kit_docs = {"students.md", "conventions.md", "sce
 // Inside the trees: what is instructors' only (grader/tests/ is exported test by test, below;
 // grader/gradescope/ holds the Gradescope package's scripts).
 const std::vector<std::string> left_out = {"grader/tests", "grader/samples", "grader/expected", "grader/kit_readme.md",
-                                           "grader/gradescope"};
+                                           "grader/gradescope", "grader/kit_selftest_workflow.yml"};
 // The kit's front page (the repository's README.md is the instructor's).
 constexpr const char* kit_readme = "grader/kit_readme.md";
+// The GitHub Actions workflow of the kit (docs/instructors.md, "GitHub Classroom"): its matrix
+// placeholder becomes the assignments that have public tests.
+constexpr const char* kit_workflow = "grader/kit_selftest_workflow.yml";
+constexpr const char* kit_workflow_placeholder = "KIT_ASSIGNMENTS";
 
 bool is_left_out(const std::string& relative) {
   for (const std::string& path : left_out) {
@@ -131,6 +136,15 @@ kit_export export_kit(const manifest& kit, const fs::path& dir, int jobs, const 
       }
     }
   }
+  std::string assignments;
+  for (const auto& [name, count] : result.public_tests) assignments += (assignments.empty() ? "" : ", ") + name;
+  std::string workflow = read_file(kit.root / kit_workflow);
+  const size_t at = workflow.find(kit_workflow_placeholder);
+  if (at == std::string::npos) throw std::runtime_error(std::string(kit_workflow) + ": no " + kit_workflow_placeholder);
+  workflow.replace(at, std::string(kit_workflow_placeholder).size(), assignments);
+  make_folder(dir / kit_workflow_path);
+  write_file_atomic(dir / kit_workflow_path / "selftest.yml", workflow);
+
   // A hidden test's output that is byte for byte a public one's is public.
   for (const std::string& hash : shipped) result.secrets.hidden_contents.erase(hash);
   add_reference_bodies(result.secrets, kit);

@@ -6,7 +6,9 @@
 // public test files (those marked "visible") and the reference's outputs for them, computed now,
 // in grader/expected/<a>/<test id>/<run key>/. It holds nothing of reference/, the hidden test
 // files or their outputs, grader/samples/ (whole solutions), tests/ or the instructor docs; the
-// export ends by scanning what it wrote for all of that (kit_scan.h).
+// export ends by scanning what it wrote for all of that (kit_scan.h). It adds the GitHub Actions
+// workflow kit_workflow_path/selftest.yml: on each push, setup.sh, then grader selftest <a> for
+// every assignment with public tests, one job each, report.html kept as an artifact.
 
 #include <cstdint>
 #include <filesystem>
@@ -20,6 +22,8 @@
 #include "sandbox.h"
 
 namespace grader {
+
+constexpr const char* kit_workflow_path = ".github/workflows";
 
 struct kit_export {
   std::filesystem::path dir;

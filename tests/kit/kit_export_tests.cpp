@@ -3,7 +3,8 @@
 // it holds nothing hidden finds each kind of leak once one is planted in a copy. The grader in kit
 // mode (the kit's manifest, here written by hand from this build's, so the framework archive is
 // reused): selftest fails on the stubs, passes on the reference's files, and refuses a public test
-// that has no shipped outputs.
+// that has no shipped outputs. The kit's GitHub Actions workflow runs setup.sh and every
+// assignment's self-test.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -82,6 +83,21 @@ TEST_CASE("an exported kit holds the public tests with their outputs and nothing
   for (const char* present : {"CMakeLists.txt", "README.md", "framework/kit.cmake", "grader/cli/main.cpp",
                               "assignments/a2/inside_triangle.cpp", "docs/students.md"})
     CHECK(fs::exists(kit / present));
+
+  // The GitHub Classroom check: setup.sh, then the self-test of every assignment with public tests.
+  const std::string workflow = grader::read_file(kit / grader::kit_workflow_path / "selftest.yml");
+  std::string matrix = "assignment: [";
+  for (const auto& [name, count] : e.kit.public_tests) matrix += (matrix.back() == '[' ? "" : ", ") + name;
+  CHECK(e.kit.public_tests.size() >= 4);
+  for (const std::string& line : {matrix + "]", std::string("run: ./setup.sh --no-demo"),
+                                  std::string("run: build/bin/grader selftest ${{ matrix.assignment }} --out selftest/"),
+                                  std::string("path: selftest/${{ matrix.assignment }}/report.html"),
+                                  std::string("container: debian:12"), std::string("fail-fast: false")}) {
+    INFO(line);
+    CHECK(workflow.find(line) != std::string::npos);
+  }
+  CHECK(workflow.find('\t') == std::string::npos);  // YAML indents with spaces only
+  CHECK_FALSE(fs::exists(kit / "grader" / "kit_selftest_workflow.yml"));
 
   // Every public test is there with the reference's outputs for its input; no hidden one is.
   for (const auto& [name, a] : repository().assignments) {
