@@ -114,8 +114,9 @@ void draw_exact(const std::vector<screen_triangle>& triangles, const std::vector
   depth_plane plane(triangles[0], depths[0]);
   rst::for_each_covered_span(triangles.data(), triangles.size(), size, size, [&](size_t i, int y, int x0, int x1) {
     if (i != current) plane = depth_plane(triangles[i], depths[i]), current = i;
-    const float z = plane.at(float(x0) + 0.5f, float(y) + 0.5f);
-    for (int x = x0; x < x1; ++x) test_and_write(img, depth, x, y, z + plane.dzdx * float(x - x0));
+    // Locals, which the stores into the buffers cannot alias: the loop stays vectorised.
+    const float z = plane.at(float(x0) + 0.5f, float(y) + 0.5f), dzdx = plane.dzdx;
+    for (int x = x0; x < x1; ++x) test_and_write(img, depth, x, y, z + dzdx * float(x - x0));
   });
 }
 
