@@ -203,9 +203,10 @@ void draw_course_loop(const std::vector<screen_triangle>& triangles, const std::
 }
 
 // Median times of draw() over `runs` runs after one warm-up, the image (and the depth buffer, to
-// the far end) cleared before each.
+// the far end) cleared before each. Never inlined, so that each renderer's code is compiled on its
+// own and does not change with what main inlines of the others.
 template <class Draw>
-kit_test::bench_time time_draw(int runs, image& img, depth_image& depth, Draw&& draw) {
+[[gnu::noinline]] kit_test::bench_time time_draw(int runs, image& img, depth_image& depth, Draw&& draw) {
   std::vector<kit_test::bench_time> times;
   for (int i = 0; i <= runs; ++i) {
     std::fill(img.begin(), img.end(), 0u);
