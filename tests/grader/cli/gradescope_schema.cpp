@@ -3,6 +3,8 @@
 #include <cmath>
 #include <set>
 
+#include "json_fields.h"
+
 namespace {
 
 using nlohmann::json;
@@ -11,12 +13,7 @@ const std::set<std::string> visibilities = {"hidden", "after_due_date", "after_p
 
 void check_keys(const json& object, const std::set<std::string>& allowed, const std::set<std::string>& required,
                 const std::string& where, std::vector<std::string>& errors) {
-  for (const auto& [key, value] : object.items()) {
-    if (!allowed.count(key)) errors.push_back(where + ": \"" + key + "\" is not a field of Gradescope's format");
-  }
-  for (const std::string& key : required) {
-    if (!object.contains(key)) errors.push_back(where + ": \"" + key + "\" is missing");
-  }
+  check_fields(object, allowed, required, "Gradescope's format", where, errors);
 }
 
 void check_type(const json& object, const std::string& key, json::value_t type, const std::string& where,

@@ -4,18 +4,15 @@
 #include <cmath>
 #include <set>
 
+#include "json_fields.h"
+
 namespace {
 
 using nlohmann::json;
 
 void check_keys(const json& object, const std::set<std::string>& allowed, const std::set<std::string>& required,
                 const std::string& where, std::vector<std::string>& errors) {
-  for (const auto& [key, value] : object.items()) {
-    if (!allowed.count(key)) errors.push_back(where + ": \"" + key + "\" is not a field of PrairieLearn's results");
-  }
-  for (const std::string& key : required) {
-    if (!object.contains(key)) errors.push_back(where + ": \"" + key + "\" is missing");
-  }
+  check_fields(object, allowed, required, "PrairieLearn's results", where, errors);
 }
 
 void check_string(const json& object, const std::string& key, const std::string& where,
