@@ -130,10 +130,14 @@ function(kit_grader_manifest file)
   list(APPEND flags ${directory_options})
   get_directory_property(link_options DIRECTORY "${KIT_ROOT}" LINK_OPTIONS)
 
-  # What kit_framework links: real library files (imported targets) and their include folders.
-  set(libraries "")
+  # What a driver links after the kit_framework archive: kit_scene (a test's scene input), then
+  # kit_framework again for what kit_scene uses of it, then the libraries both link: real
+  # library files (imported targets) and their include folders.
+  set(libraries "$<TARGET_FILE:kit_scene>" "$<TARGET_FILE:kit_framework>")
   set(system_includes ${OpenCV_INCLUDE_DIRS})
   get_target_property(framework_links kit_framework LINK_LIBRARIES)
+  find_package(tinyobjloader REQUIRED)  # imported targets are per directory
+  list(APPEND framework_links tinyobjloader::tinyobjloader)
   foreach(lib IN LISTS framework_links)
     if(TARGET ${lib})
       get_target_property(type ${lib} TYPE)

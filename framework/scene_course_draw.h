@@ -20,10 +20,30 @@ struct course_tasks {
 // API clips at the near plane, fills with the z-buffer, draws lines without it, and samples with
 // the rasterizer's pattern; it has no painter, shading, lighting or texture.
 effects course_drawn_effects(const rasterizer& r, Primitive type);
+// The same for a rasterizer with `samples` samples per pixel (inline: the grader's test loader
+// uses it without linking the rasterizer).
+inline effects course_drawn_effects(int samples, Primitive type) {
+  effects drawn;
+  drawn.wireframe = type == Primitive::Line;
+  drawn.visibility = type == Primitive::Triangle ? visibility::depth_test : visibility::none;
+  drawn.msaa = samples;
+  drawn.clipping = true;
+  return drawn;
+}
 
 // True when the camera is the course's: looking down -z with +y up, whose view matrix is the
 // translation by -eye of camera.h.
 bool is_course_camera(const camera& c);
+
+// The course's matrices for a scene, as scene_course_draw::draw sets them: the view is camera.h's
+// get_view_matrix(eye) for the course camera (and not tasks.always_look_at), else
+// tasks.look_at(eye, gaze, up); the projection tasks.projection(fov, width / height, near, far);
+// an object's model its transform times tasks.model(angle).
+Eigen::Matrix4f course_view_matrix(const scene& s, const course_tasks& tasks);
+Eigen::Matrix4f course_projection_matrix(const scene& s, const course_tasks& tasks);
+Eigen::Matrix4f course_model_matrix(const object& o, const course_tasks& tasks, float angle);
+// An object's vertex colours: the mesh's per-vertex colours, else the object's colour.
+std::vector<Eigen::Vector3f> course_vertex_colors(const object& o);
 
 // Draws a scene with the course API (rasterizer.h): each object with model = its transform times
 // tasks.model(angle), view = camera.h's get_view_matrix(eye) for the course camera and
@@ -40,7 +60,7 @@ class scene_course_draw {
     pos_buf_id positions;
     ind_buf_id indices;
     col_buf_id colors;
-    Eigen::Matrix4f model;
+    const object* source;
   };
   rasterizer& r_;
   const scene& scene_;

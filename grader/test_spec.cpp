@@ -8,7 +8,9 @@
 #include <set>
 #include <sstream>
 
+#include "drivers/scene_test_input.h"
 #include "evaluation/functions.h"
+#include "scene_loader.h"
 
 namespace grader {
 
@@ -145,15 +147,7 @@ class checker {
         {"triangles", "a list of {\"v\": [[x, y, z], [x, y, z], [x, y, z]], \"color\": [r, g, b]}"},
         {"v", "3 vertices [[x, y, z], [x, y, z], [x, y, z]]"},
         {"color", "[r, g, b] in 0..255"},
-        {"positions", "a list of [x, y, z]"},
-        {"indices", "a list of [i, j, k]"},
-        {"eye", "[x, y, z]"},
         {"angle", "the model's rotation in degrees"},
-        {"fov", "the vertical field of view in degrees"},
-        {"aspect", "the aspect ratio"},
-        {"near", "zNear > 0"},
-        {"far", "zFar > zNear"},
-        {"primitive", "\"line\" or \"triangle\""},
     };
     auto it = what.find(key);
     return it == what.end() ? "a value" : it->second;
@@ -213,11 +207,75 @@ void check_samples_tasks(const checker& c, const test_spec& t, int samples) {
   auto f = filling().find(t.assignment);
   if (f == filling().end())
     c.fail("input.kind", "filled triangles need an assignment with a rasterization task; " + t.assignment +
-                             " has none (use \"primitive\": \"line\" in a scene)");
+                             " has none (draw a scene as a wireframe: \"effects\": {\"wireframe\": true})");
   const std::string& task = samples > 1 ? f->second.multi : f->second.single;
   if (!has_task(t, task))
     c.fail("tasks",
            "a " + std::to_string(samples) + "-sample rasterization runs " + task + ", which is not in \"tasks\"");
+}
+
+// The repository that a "scene_file" is relative to: the kit's root (a compile definition).
+std::filesystem::path repository_root() { return GRADER_REPOSITORY_ROOT; }
+
+// A scene input (scene_test_input.h): the scene, inline or from a scene file of the repository,
+// read with the framework's scene loader, and what the test adds to it. A scene file's content
+// replaces "scene_file" in t.input, so that the driver gets the scene inline (and a run's key
+// hashes the scene itself).
+void check_scene_input(const checker& c, test_spec& t) {
+  const json& in = t.input;
+  c.only_keys(in, "input.", {"kind", "scene", "scene_file", "angle", "rotation_axis", "sample_pattern", "transform_screen"});
+  if (in.contains("scene") == in.contains("scene_file"))
+    c.fail("input.scene",
+           "give either \"scene\" (a scene, docs/scenes.md) or \"scene_file\" (a scene file of the repository, "
+           "e.g. \"scenes/a2_two_triangles.json\"), not both or neither");
+  rst::scene scene;
+  json inline_scene;
+  std::string scene_file;  // as the test names it
+  if (in.contains("scene_file")) {
+    const std::filesystem::path relative = c.string(in["scene_file"], "input.scene_file");
+    if (relative.is_absolute())
+      c.fail("input.scene_file", "\"" + relative.string() + "\" is absolute; expected a path relative to the repository");
+    const std::filesystem::path file = repository_root() / relative;
+    scene_file = relative.string();
+    try {
+      scene = rst::load_scene(file.string());
+    } catch (const rst::scene_error& e) {
+      c.fail("input.scene_file", e.what());
+    }
+    std::ifstream text(file);
+    inline_scene = json::parse(text);
+  } else {
+    inline_scene = in["scene"];
+    if (!inline_scene.is_object()) c.fail("input.scene", "expected a scene (docs/scenes.md), an object");
+    try {
+      scene = rst::parse_scene(inline_scene.dump(), t.file.string() + ": input.scene");
+    } catch (const rst::scene_error& e) {
+      throw spec_error(e.what());
+    }
+  }
+  scene_test::drawing d;
+  try {
+    d = scene_test::drawing_of(scene, in);
+  } catch (const scene_test::refused& e) {
+    if (e.field.rfind("scene.", 0) == 0 && !scene_file.empty())
+      c.fail("input.scene_file", scene_file + ": " + e.field.substr(6) + ": " + e.what());
+    c.fail("input." + e.field, e.what());
+  }
+  if (d.filled) check_samples_tasks(c, t, d.samples);
+  c.number(c.require(in, "angle", "input."), "input.angle");
+  // With a rotation_axis the driver calls get_rotation (A1T3) instead of get_model_matrix (A1T1).
+  if (in.contains("rotation_axis")) c.vector(in["rotation_axis"], "input.rotation_axis", 3);
+  if (in.contains("transform_screen")) {
+    const json& ts = in["transform_screen"];
+    if (!ts.is_object()) c.fail("input.transform_screen", "expected an object");
+    c.only_keys(ts, "input.transform_screen.", {"depth_reversed", "offset", "drop_clockwise"});
+    if (ts.contains("depth_reversed")) c.boolean(ts["depth_reversed"], "input.transform_screen.depth_reversed");
+    if (ts.contains("drop_clockwise")) c.boolean(ts["drop_clockwise"], "input.transform_screen.drop_clockwise");
+    if (ts.contains("offset")) c.vector(ts["offset"], "input.transform_screen.offset", 2);
+  }
+  t.scene = test_spec::scene_drawing{d.filled, d.samples, d.triangles, scene.width, scene.height};
+  t.input.erase("scene_file");
+  t.input["scene"] = std::move(inline_scene);
 }
 
 void check_input(const checker& c, test_spec& t) {
@@ -294,54 +352,7 @@ void check_input(const checker& c, test_spec& t) {
       }
     }
   } else if (kind == "scene") {
-    c.only_keys(in, "input.",
-                {"kind", "width", "height", "samples", "primitive", "positions", "indices", "colors", "eye", "angle",
-                 "rotation_axis", "fov", "aspect", "near", "far", "transform_screen"});
-    c.integer(c.require(in, "width", "input."), "input.width", 1, 4096);
-    c.integer(c.require(in, "height", "input."), "input.height", 1, 4096);
-    const long samples = in.contains("samples") ? c.integer(in["samples"], "input.samples", 1, 4) : 1;
-    if (samples != 1 && samples != 4) c.fail("input.samples", "expected 1 or 4 (the 2 x 2 grid)");
-    const std::string primitive = c.string(c.require(in, "primitive", "input."), "input.primitive");
-    if (primitive != "line" && primitive != "triangle") c.fail("input.primitive", "expected \"line\" or \"triangle\"");
-    if (primitive == "triangle") check_samples_tasks(c, t, int(samples));
-    if (primitive == "line" && samples != 1) c.fail("input.samples", "a wireframe has one sample per pixel");
-    const json& pos = c.require(in, "positions", "input.");
-    if (!pos.is_array() || pos.empty()) c.fail("input.positions", "expected a non-empty list of [x, y, z]");
-    for (size_t i = 0; i < pos.size(); ++i) c.vector(pos[i], "input.positions[" + std::to_string(i) + "]", 3);
-    const json& ind = c.require(in, "indices", "input.");
-    if (!ind.is_array() || ind.empty()) c.fail("input.indices", "expected a non-empty list of [i, j, k]");
-    for (size_t i = 0; i < ind.size(); ++i) {
-      const std::string at = "input.indices[" + std::to_string(i) + "]";
-      if (!ind[i].is_array() || ind[i].size() != 3) c.fail(at, "expected [i, j, k]");
-      for (int k = 0; k < 3; ++k) c.integer(ind[i][k], at + "[" + std::to_string(k) + "]", 0, long(pos.size()) - 1);
-    }
-    if (in.contains("colors")) {
-      if (!in["colors"].is_array() || in["colors"].size() != pos.size())
-        c.fail("input.colors", "expected one [r, g, b] per position (" + std::to_string(pos.size()) + ")");
-      for (size_t i = 0; i < pos.size(); ++i)
-        for (int k = 0; k < 3; ++k) {
-          c.vector(in["colors"][i], "input.colors[" + std::to_string(i) + "]", 3);
-          c.number(in["colors"][i][k], "input.colors[" + std::to_string(i) + "]", 0, 255);
-        }
-    } else if (primitive == "triangle") {
-      c.fail("input.colors", "missing; filled triangles need one [r, g, b] per position");
-    }
-    c.vector(c.require(in, "eye", "input."), "input.eye", 3);
-    c.number(c.require(in, "angle", "input."), "input.angle");
-    // With a rotation_axis the driver calls get_rotation (A1T3) instead of get_model_matrix (A1T1).
-    if (in.contains("rotation_axis")) c.vector(in["rotation_axis"], "input.rotation_axis", 3);
-    c.number(c.require(in, "fov", "input."), "input.fov");
-    c.number(c.require(in, "aspect", "input."), "input.aspect");
-    c.number(c.require(in, "near", "input."), "input.near");
-    c.number(c.require(in, "far", "input."), "input.far");
-    if (in.contains("transform_screen")) {
-      const json& ts = in["transform_screen"];
-      if (!ts.is_object()) c.fail("input.transform_screen", "expected an object");
-      c.only_keys(ts, "input.transform_screen.", {"depth_reversed", "offset", "drop_clockwise"});
-      if (ts.contains("depth_reversed")) c.boolean(ts["depth_reversed"], "input.transform_screen.depth_reversed");
-      if (ts.contains("drop_clockwise")) c.boolean(ts["drop_clockwise"], "input.transform_screen.drop_clockwise");
-      if (ts.contains("offset")) c.vector(ts["offset"], "input.transform_screen.offset", 2);
-    }
+    check_scene_input(c, t);
   } else {
     c.fail("input.kind",
            "\"" + kind + "\" is unknown; expected call, screen_triangles, shaded_triangles, scene or build");
@@ -408,10 +419,10 @@ void check_metric(const checker& c, test_spec& t, const json& m) {
   } else if (kind == "screen_triangles" || kind == "scene") {
     if (spec.kind != "coverage" && spec.kind != "image")
       c.fail("metric.kind", "an image is compared with \"coverage\" or \"image\"");
-    if (spec.kind == "coverage" && kind == "scene" && t.input["primitive"] != "triangle")
+    if (spec.kind == "coverage" && kind == "scene" && !t.scene->filled)
       c.fail("metric.kind", "\"coverage\" needs filled triangles; compare a wireframe with \"image\"");
     if (m.contains("shared_edge_tolerance") &&
-        (kind != "screen_triangles" || !t.input.value("count_writes", false) || t.input.value("samples", 1) != 1))
+        (kind != "screen_triangles" || !t.input.value("count_writes", false) || samples_per_pixel(t) != 1))
       c.fail("metric.shared_edge_tolerance",
              "needs a one-sample \"screen_triangles\" input with \"count_writes\": true");
   }
@@ -506,6 +517,10 @@ test_spec load_test(const std::filesystem::path& file, const std::string& assign
   t.rubric = j.contains("rubric") ? c.string(j["rubric"], "rubric") : build ? "format" : t.tasks[0];
   return t;
 }
+
+int samples_per_pixel(const test_spec& t) { return t.scene ? t.scene->samples : t.input.value("samples", 1); }
+int image_width(const test_spec& t) { return t.scene ? t.scene->width : t.input.value("width", 0); }
+int image_height(const test_spec& t) { return t.scene ? t.scene->height : t.input.value("height", 0); }
 
 std::vector<test_spec> load_tests(const std::vector<std::filesystem::path>& folders, const std::string& assignment) {
   std::vector<std::filesystem::path> files;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,7 +39,21 @@ struct test_spec {
   // a build test), and whether its points are bonus (on top of the assignment's maximum).
   std::string rubric;
   bool bonus = false;
+  // A "scene" input: what the driver draws of its scene (read at load time; scene_test_input.h).
+  struct scene_drawing {
+    bool filled = false;  // filled triangles; false: a wireframe
+    int samples = 1;      // per pixel: 1, or 4 on the 2 x 2 grid
+    size_t triangles = 0;
+    int width = 0, height = 0;  // the image's size
+  };
+  std::optional<scene_drawing> scene;
 };
+
+// Of a test that draws: samples per pixel and the image's size, from the scene of a scene input
+// (effects.msaa, width, height), else from the input's own fields.
+int samples_per_pixel(const test_spec& t);
+int image_width(const test_spec& t);
+int image_height(const test_spec& t);
 
 // A test file that cannot be used; the message names the file, the field and what was expected.
 struct spec_error : std::runtime_error {

@@ -4,7 +4,8 @@
 #                         objects (the student's for the tasks a test names, the reference's for
 #                         every other task file of the assignment and of its upstream ones), and for
 #                         an assignment that fills no triangles (a0, a1) framework/fill_not_linked.cpp;
-#                         then link kit_framework (Eigen, OpenCV, fmt) and nlohmann_json.
+#                         then link kit_scene (a "scene" input, scene_input.h), kit_framework
+#                         (Eigen, OpenCV, fmt) and nlohmann_json.
 #                         Compiling the driver source needs: C++17, the include folders
 #                         assignments/<a> and its upstream ones (a2: assignments/a2, assignments/a1),
 #                         framework/, grader/drivers/; no compile definitions.
@@ -21,10 +22,10 @@ foreach(assignment a0 a1 a2 a3)
   kit_include_dirs(${assignment} include_dirs)
   add_library(${assignment}_driver_objects OBJECT ${assignment}_driver.cpp)
   target_include_directories(${assignment}_driver_objects PUBLIC ${include_dirs} ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${assignment}_driver_objects PUBLIC kit_framework nlohmann_json::nlohmann_json)
+  target_link_libraries(${assignment}_driver_objects PUBLIC kit_scene kit_framework nlohmann_json::nlohmann_json)
 
   add_executable(${assignment}_driver_reference $<TARGET_OBJECTS:${assignment}_driver_objects>)
-  target_link_libraries(${assignment}_driver_reference PRIVATE ${assignment}_tasks_reference kit_framework
+  target_link_libraries(${assignment}_driver_reference PRIVATE ${assignment}_tasks_reference kit_scene kit_framework
                                                                nlohmann_json::nlohmann_json)
 endforeach()
 
@@ -87,7 +88,7 @@ function(grader_driver_variant target assignment folder)
     list(APPEND objects $<TARGET_OBJECTS:${object}>)
   endforeach()
   add_executable(${target} $<TARGET_OBJECTS:${assignment}_driver_objects> ${objects})
-  target_link_libraries(${target} PRIVATE kit_framework nlohmann_json::nlohmann_json)
+  target_link_libraries(${target} PRIVATE kit_scene kit_framework nlohmann_json::nlohmann_json)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${GRADER_VARIANT_DIR})
 endfunction()
 

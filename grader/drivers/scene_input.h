@@ -1,7 +1,7 @@
 #pragma once
 
-// The input kinds that draw: "scene" (world-space triangles through the course's matrices) and
-// "screen_triangles" (a rasterization task's exact input). Shared by the A1 and A2 drivers.
+// The input kinds that draw: "scene" (a scene in the scene format through the course's matrices)
+// and "screen_triangles" (a rasterization task's exact input). Shared by the A1 and A2 drivers.
 //
 // A filled scene runs the rasterizer's vertex stage here (model, view, projection, near-plane
 // clipping, divide, viewport: the same arithmetic as rst::rasterizer::draw) and hands the
@@ -16,6 +16,8 @@
 #include "camera.h"
 #include "clip.h"
 #include "driver_io.h"
+#include "scene_loader.h"
+#include "scene_test_input.h"
 #include "viewport.h"
 
 namespace driver {
@@ -118,51 +120,50 @@ inline std::vector<Triangle> vertex_stage(const std::vector<Eigen::Vector3f>& po
   return out;
 }
 
-// A scene: get_model_matrix(angle) (or get_rotation(axis, angle)), the framework's view matrix
-// for the eye, get_projection_matrix(fov, aspect, near, far); a wireframe (draw with
-// Primitive::Line) or filled triangles.
+// A scene (scene_test_input.h): the scene in the scene format, parsed by the framework's loader,
+// through the course's matrices as the apps build them from its camera (scene_course_draw.h) with
+// the app's rotation get_model_matrix(angle), or get_rotation(rotation_axis, angle); a wireframe
+// drawn by rasterizer::draw, or filled triangles through vertex_stage.
 inline json draw_scene(const json& input, const std::filesystem::path& out_dir) {
-  const int width = integer(input.at("width")), height = integer(input.at("height"));
-  const int samples = input.contains("samples") ? integer(input["samples"]) : 1;
-  const bool filled = input.at("primitive").get<std::string>() == "triangle";
-  const std::vector<Eigen::Vector3f> positions = points3(input.at("positions"));
-  std::vector<Eigen::Vector3i> indices;
-  for (const json& t : input.at("indices")) {
-    const Eigen::Vector3i i(integer(t.at(0)), integer(t.at(1)), integer(t.at(2)));
-    if ((i.array() < 0).any() || (i.array() >= int(positions.size())).any()) throw input_error("index out of range");
-    indices.push_back(i);
+  rst::scene s;
+  scene_test::drawing d;
+  try {
+    s = rst::parse_scene(input.at("scene").dump(), "input.scene");
+    d = scene_test::drawing_of(s, input);
+  } catch (const rst::scene_error& e) {
+    throw input_error(e.what());
+  } catch (const scene_test::refused& e) {
+    throw input_error("input." + e.field + ": " + e.what());
   }
-  const std::vector<Eigen::Vector3f> colors =
-      input.contains("colors") ? points3(input["colors"])
-                               : std::vector<Eigen::Vector3f>(positions.size(), Eigen::Vector3f(255, 255, 255));
-  if (colors.size() != positions.size()) throw input_error("one colour per position");
-  const Eigen::Vector3f eye = vec<3>(input.at("eye"));
   const float angle = number(input.at("angle"));
   const std::optional<Eigen::Vector3f> axis =
       input.contains("rotation_axis") ? std::optional<Eigen::Vector3f>(vec<3>(input["rotation_axis"])) : std::nullopt;
-  const float fov = number(input.at("fov")), aspect = number(input.at("aspect"));
-  const float near = number(input.at("near")), far = number(input.at("far"));
+  rst::course_tasks tasks;
+  tasks.model = [axis](float a) { return axis ? get_rotation(*axis, a) : get_model_matrix(a); };
+  tasks.projection = get_projection_matrix;
+  tasks.look_at = [](Eigen::Vector3f eye, Eigen::Vector3f gaze, Eigen::Vector3f up) {
+    return get_view_matrix(eye, gaze, up);
+  };
 
-  rst::rasterizer r(width, height);
-  if (samples > 1) r.set_sample_pattern(pattern_for(samples));
-  json output{{"kind", "image"}, {"samples", samples}};
+  rst::rasterizer r(s.width, s.height);
+  if (d.samples > 1) r.set_sample_pattern(pattern_for(d.samples));
+  json output{{"kind", "image"}, {"samples", d.samples}};
   const json drawn = guarded([&] {
-    const Eigen::Matrix4f model = axis ? get_rotation(*axis, angle) : get_model_matrix(angle);
-    const Eigen::Matrix4f projection = get_projection_matrix(fov, aspect, near, far);
-    r.set_model(model);
-    r.set_view(get_view_matrix(eye));
-    r.set_projection(projection);
-    if (filled) {
-      std::vector<Triangle> screen =
-          vertex_stage(positions, indices, colors, model, get_view_matrix(eye), projection, width, height);
+    if (d.filled) {
+      const Eigen::Matrix4f view = rst::course_view_matrix(s, tasks);
+      const Eigen::Matrix4f projection = rst::course_projection_matrix(s, tasks);
+      std::vector<Triangle> screen;
+      for (const rst::object& o : s.objects) {
+        const std::vector<Triangle> drawn_here =
+            vertex_stage(o.mesh.positions, o.mesh.indices, rst::course_vertex_colors(o),
+                         rst::course_model_matrix(o, tasks, angle), view, projection, s.width, s.height);
+        screen.insert(screen.end(), drawn_here.begin(), drawn_here.end());
+      }
       if (input.contains("transform_screen")) screen = transform_screen(screen, input["transform_screen"]);
       output["screen_triangles"] = triangles_json(screen);
       r.draw_screen_triangles(screen);
     } else {
-      const auto pos = r.load_positions(positions);
-      const auto ind = r.load_indices(indices);
-      const auto col = r.load_colors(colors);
-      r.draw(pos, ind, col, rst::Primitive::Line);
+      rst::scene_course_draw(r, s, tasks).draw(angle, rst::Primitive::Line);
     }
     return json();
   });

@@ -35,7 +35,7 @@ std::vector<screen_triangle> geometry_of(const json& input, const driver_output&
 
 coverage_map classify_for(const test_spec& t, const std::vector<screen_triangle>& geometry, const image_data& img) {
   const double distance = param(t.metric, "ambiguous_distance", 1e-3);
-  coverage_map m = classify(geometry, img.width, img.height, t.input.value("samples", 1), distance,
+  coverage_map m = classify(geometry, img.width, img.height, samples_per_pixel(t), distance,
                             param(t.metric, "depth_tie", 1e-5));
   if (t.metric.params.contains("shared_edge_tolerance"))
     m.on_shared_edge = shared_edge_pixels(geometry, img.width, img.height, distance);
@@ -84,7 +84,7 @@ std::string hint_for_exception(const std::string& what) {
 }
 
 std::string nothing_drawn_hint(const test_spec& t) {
-  if (t.input.value("kind", "") == "scene" && t.input.value("primitive", "") == "line")
+  if (t.scene && !t.scene->filled)
     return "Nothing was drawn. If your projection is still the identity (the stub), or its last row is not "
            "(0 0 1 0), every point has w >= 0, which is behind the camera, and the triangle is clipped away.";
   return "Nothing was drawn: is the function still the stub? A covered pixel is drawn when its depth is less "

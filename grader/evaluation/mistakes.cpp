@@ -204,8 +204,8 @@ std::vector<mistake_model> mistakes_for(const test_spec& t) {
     }
     if (perspective) out.push_back({"affine_interpolation", kAffine, input});
   } else if (kind == "scene") {
-    const bool filled = t.input.value("primitive", "") == "triangle";
-    const int samples = t.input.value("samples", 1);
+    const bool filled = t.scene->filled;
+    const int samples = t.scene->samples;
     if (!filled) {
       if (has_task(t, "A1T2")) out.push_back({"positive_near_far", kPositiveNearFarImage, nullptr});
       const bool rotation_is_students = t.input.contains("rotation_axis") ? has_task(t, "A1T3") : has_task(t, "A1T1");
@@ -224,7 +224,7 @@ std::vector<mistake_model> mistakes_for(const test_spec& t) {
       };
       out.push_back({"clockwise_rejected", kClockwise, transformed("drop_clockwise", true)});
       if (samples == 1) out.push_back({"half_pixel_off", kHalfPixel, transformed("offset", json::array({0.5, 0.5}))});
-      if (t.input["indices"].size() >= 2)
+      if (t.scene->triangles >= 2)
         out.push_back({"depth_reversed", kDepthReversed, transformed("depth_reversed", true)});
       if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
     }
@@ -330,7 +330,7 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
     std::string error;
     if (kind == "screen_triangles" && !parse_triangles(test.input["triangles"], tris, error)) return std::nullopt;
     out.doc = expected.doc;
-    out.image = black_edges_image(tris, e.width, e.height, test.input.value("samples", 1));
+    out.image = black_edges_image(tris, e.width, e.height, samples_per_pixel(test));
     out.screen_triangles = tris;
     return out;
   }

@@ -90,7 +90,7 @@ read_result read_output(const std::filesystem::path& dir, const test_spec& test)
       return r;
     }
     // An image.
-    const int width = test.input.value("width", 0), height = test.input.value("height", 0);
+    const int width = image_width(test), height = image_height(test);
     if (out.doc.contains("threw")) {
       if (!out.doc["threw"].is_string()) {
         r.error = "output.json: \"threw\" is not a message";

@@ -72,6 +72,6 @@ catch_discover_tests(grader_evaluation_tests TEST_PREFIX "grader/" ${variant_tes
 add_executable(grader_driver_tests driver_tests.cpp)
 target_include_directories(grader_driver_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${KIT_ROOT}/grader/drivers
                                                        ${KIT_ROOT}/grader)
-target_link_libraries(grader_driver_tests PRIVATE a2_tasks_reference kit_framework nlohmann_json::nlohmann_json
+target_link_libraries(grader_driver_tests PRIVATE a2_tasks_reference kit_scene kit_framework nlohmann_json::nlohmann_json
                                                   kit_catch_main)
 catch_discover_tests(grader_driver_tests TEST_PREFIX "grader/" PROPERTIES LABELS "grader")

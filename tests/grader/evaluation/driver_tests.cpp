@@ -1,7 +1,7 @@
 // The drivers' own code paths, with the reference tasks linked in: the vertex stage of a filled
 // scene gives exactly what rst::rasterizer::draw draws (so a scene test grades what the app
-// shows), transform_screen does what the mistake models need, and a scene with a rotation axis
-// uses get_rotation.
+// shows), transform_screen does what the mistake models need, a scene with a rotation axis
+// uses get_rotation, and a scene the driver cannot draw is an input error naming the field.
 #include <catch2/catch.hpp>
 #include <fstream>
 
@@ -14,25 +14,21 @@ using nlohmann::json;
 
 namespace {
 
+// The course's two triangles as a test's scene input (scene_test_input.h), rotated by 25 degrees.
 json course_scene(int samples) {
   json positions = json::array(), colors = json::array(), indices = json::array();
   for (const auto& p : a2_scene::positions) positions.push_back({p.x(), p.y(), p.z()});
   for (const auto& c : a2_scene::colors) colors.push_back({c.x(), c.y(), c.z()});
   for (const auto& i : a2_scene::indices) indices.push_back({i.x(), i.y(), i.z()});
-  return {{"kind", "scene"},
-          {"width", a2_scene::width},
-          {"height", a2_scene::height},
-          {"samples", samples},
-          {"primitive", "triangle"},
-          {"positions", positions},
-          {"indices", indices},
-          {"colors", colors},
-          {"eye", {0, 0, 5}},
-          {"angle", 25},
-          {"fov", 45},
-          {"aspect", 1},
-          {"near", 0.1},
-          {"far", 50}};
+  const json scene = {
+      {"width", a2_scene::width},
+      {"height", a2_scene::height},
+      {"camera", {{"eye", {0, 0, 5}}, {"target", {0, 0, 0}}, {"fov_y_degrees", 45}, {"near", 0.1}, {"far", 50}}},
+      {"objects", {{{"triangles", {{"positions", positions}, {"indices", indices}, {"colors", colors}}}}}},
+      {"effects", {{"visibility", "depth_test"}, {"msaa", samples}}}};
+  json input = {{"kind", "scene"}, {"scene", scene}, {"angle", 25}};
+  if (samples > 1) input["sample_pattern"] = "grid";
+  return input;
 }
 
 std::vector<float> read_floats(const std::filesystem::path& f) {
@@ -106,4 +102,16 @@ TEST_CASE("driver: a scene with rotation_axis (0, 0, 1) draws what get_model_mat
   differ = 0;
   for (size_t i = 0; i < a.size(); ++i) differ += std::abs(a[i] - c[i]) > 0;
   CHECK(differ > 1000);
+}
+
+TEST_CASE("driver: a scene that calls for an effect the driver does not draw is an input error", "[grader][driver]") {
+  grader_test::temp_dir dir("driver_refused");
+  json input = course_scene(1);
+  input["scene"]["effects"]["shading"] = "phong";
+  CHECK_THROWS_WITH(driver::draw_scene(input, dir.path),
+                    Catch::Matchers::Contains("input.scene.effects.shading") && Catch::Matchers::Contains("phong"));
+  input = course_scene(1);
+  input["scene"]["objects"][0]["triangles"]["positions"][1] = {0, 1};
+  CHECK_THROWS_WITH(driver::draw_scene(input, dir.path),
+                    Catch::Matchers::Contains("input.scene: objects[0].triangles.positions[1]"));
 }

@@ -292,17 +292,12 @@ TEST_CASE("image: a one-pixel position deviation is allowed, two are not", "[gra
       {"points", 2},
       {"input",
        {{"kind", "scene"},
-        {"width", 30},
-        {"height", 20},
-        {"primitive", "line"},
-        {"positions", {{0, 0, -1}, {1, 0, -1}, {0, 1, -1}}},
-        {"indices", {{0, 1, 2}}},
-        {"eye", {0, 0, 5}},
-        {"angle", 0},
-        {"fov", 45},
-        {"aspect", 1.5},
-        {"near", 0.1},
-        {"far", 50}}},
+        {"scene",
+         {{"width", 30},
+          {"height", 20},
+          {"objects", {{{"triangles", {{"positions", {{0, 0, -1}, {1, 0, -1}, {0, 1, -1}}}}}}}},
+          {"effects", {{"wireframe", true}}}}},
+        {"angle", 0}}},
       {"metric", {{"kind", "image"}, {"colour_threshold", 8}, {"position_allowance", 1}, {"zero_credit_at", 40}}}};
   const auto s = spec(t, "a1");
   const image expected = line(30, 20, 10);
