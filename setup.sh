@@ -43,31 +43,7 @@ packages=(
 )
 
 begin "checking the Debian packages"
-command -v dpkg-query >/dev/null || {
-  echo "setup.sh: dpkg-query not found: this script installs Debian packages (Debian 12 or a derivative)." >&2
-  echo "  Install these by other means, then run: cmake -S . -B build && cmake --build build" >&2
-  echo "  ${packages[*]}" >&2
-  exit 1
-}
-missing=()
-for package in "${packages[@]}"; do
-  if [[ $(dpkg-query -W -f='${Status}' "$package" 2>/dev/null) != "install ok installed" ]]; then
-    missing+=("$package")
-  fi
-done
-if [[ ${#missing[@]} -eq 0 ]]; then
-  echo "all ${#packages[@]} packages are installed"
-elif [[ $(id -u) -eq 0 ]]; then
-  begin "installing ${missing[*]}"
-  apt-get update
-  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
-else
-  echo "setup.sh: these packages are missing: ${missing[*]}" >&2
-  echo "Install them with:" >&2
-  echo "  sudo apt-get update && sudo apt-get install -y --no-install-recommends ${missing[*]}" >&2
-  echo "then run ./setup.sh again." >&2
-  exit 1
-fi
+bash ./install_missing_packages.sh "${packages[@]}"
 
 jobs=$(nproc 2>/dev/null || echo 2)
 begin "configuring build/ (cmake -S . -B build -DCMAKE_BUILD_TYPE=Release)"

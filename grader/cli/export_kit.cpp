@@ -15,8 +15,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // What the build takes from the repository (the grader's sources build in kit mode without
-// reference/); the Gradescope package takes the same (gradescope_package.h).
-const std::vector<std::string> build_files = {"CMakeLists.txt"};
+// reference/), and the Debian packages' installer that setup.sh runs first; the Gradescope
+// package takes the same (gradescope_package.h).
+const std::vector<std::string> build_files = {"CMakeLists.txt", "install_missing_packages.sh"};
 const std::vector<std::string> build_trees = {"framework", "assignments", "grader"};
 // What the kit takes besides, and besides the public tests and their expected outputs.
 const std::vector<std::string> kit_files = {"setup.sh", ".gitignore"};

@@ -34,9 +34,9 @@ struct kit_export {
   std::vector<kit_leak> leaks;                      // empty for a kit fit to hand out
 };
 
-// The files the kit's build needs (CMakeLists.txt, framework/, assignments/, the grader's sources
-// without its tests, samples and scripts), relative to the repository `root`: what the student kit
-// and the Gradescope package (gradescope_package.h) both hold.
+// The files the kit's build needs (CMakeLists.txt, install_missing_packages.sh, framework/,
+// assignments/, the grader's sources without its tests, samples and scripts), relative to the
+// repository `root`: what the student kit and the Gradescope package (gradescope_package.h) both hold.
 std::vector<std::string> build_source_files(const std::filesystem::path& root);
 
 // The regular files under root/tree, relative to `root`, without hidden files (.git, ...) and

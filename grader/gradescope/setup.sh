@@ -33,22 +33,7 @@ packages=(
   bubblewrap unzip
 )
 begin "checking the Debian packages"
-missing=()
-for package in "${packages[@]}"; do
-  if [[ $(dpkg-query -W -f='${Status}' "$package" 2>/dev/null) != "install ok installed" ]]; then
-    missing+=("$package")
-  fi
-done
-if [[ ${#missing[@]} -eq 0 ]]; then
-  echo "all ${#packages[@]} packages are installed"
-elif [[ $(id -u) -eq 0 ]]; then
-  begin "installing ${missing[*]}"
-  apt-get update
-  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
-else
-  echo "setup.sh: these packages are missing: ${missing[*]}; run as root to install them" >&2
-  exit 1
-fi
+bash "$source/kit/install_missing_packages.sh" "${packages[@]}"
 
 begin "configuring $build (Release)"
 cmake -S "$source/kit" -B "$build" -DCMAKE_BUILD_TYPE=Release
