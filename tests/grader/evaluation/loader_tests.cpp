@@ -31,6 +31,18 @@ json valid_screen() {
     "metric": {"kind": "coverage", "ambiguous_distance": 1e-3, "zero_credit_at": 10}})");
 }
 
+// A test of the course's two triangles as an inline scene (scene_test_input.h).
+json valid_scene() {
+  return json::parse(R"({
+    "id": "a2t2-s", "name": "A2T2 a scene", "tasks": ["A2T2"], "points": 1,
+    "input": {"kind": "scene", "angle": 10, "scene": {
+      "width": 32, "height": 24,
+      "objects": [{"triangles": {"positions": [[2, 0, -2], [0, 2, -2], [-2, 0, -2]]}, "color": [200, 100, 50]},
+                  {"mesh": {"shape": "plane"}, "transform": {"translate": [0, -1, -3]}}],
+      "effects": {"visibility": "depth_test"}}},
+    "metric": {"kind": "coverage", "zero_credit_at": 10}})");
+}
+
 // Writes j into a file of the temporary folder and loads it for `assignment`; returns the error.
 std::string error_of(const json& j, const std::string& assignment, const std::string& text = "") {
   grader_test::temp_dir dir("loader");
@@ -251,4 +263,94 @@ TEST_CASE("the shipped tests load, and their points follow the handouts' rubrics
     CHECK(visible >= 1);
     CHECK(hidden >= (assignment == "a0" ? 0 : 5));
   }
+}
+
+TEST_CASE("loader: a scene input is a scene in the scene format, read by the scene loader", "[grader][loader]") {
+  grader_test::temp_dir dir("loader_scene");
+  std::ofstream(dir.path / "t.json") << valid_scene().dump();
+  const grader::test_spec t = load_test(dir.path / "t.json", "a2");
+  REQUIRE(t.scene);
+  CHECK(t.scene->filled);
+  CHECK(t.scene->samples == 1);
+  CHECK(t.scene->triangles == 3);  // the triangle and the plane's two
+
+  // By file: the repository's scene file, whose content replaces "scene_file" for the driver.
+  json j = valid_scene();
+  j["input"].erase("scene");
+  j["input"]["scene_file"] = "scenes/a2_two_triangles_msaa.json";
+  j["input"]["sample_pattern"] = "grid";
+  j["tasks"] = {"A2T3"};
+  j["name"] = "A2T3 a scene file";
+  std::ofstream(dir.path / "f.json") << j.dump();
+  const grader::test_spec f = load_test(dir.path / "f.json", "a2");
+  CHECK_FALSE(f.input.contains("scene_file"));
+  CHECK(f.input["scene"]["effects"]["msaa"] == 4);
+  CHECK(f.scene->samples == 4);
+  CHECK(grader::samples_per_pixel(f) == 4);
+}
+
+TEST_CASE("loader: a broken scene names the test file and the scene's field", "[grader][loader]") {
+  json j = valid_scene();
+  j["input"]["scene"]["objects"][0]["triangles"]["positions"][1] = {0, 2};
+  CHECK_THAT(error_of(j, "a2"),
+             Contains("input.scene: objects[0].triangles.positions[1]") && Contains("an array of 3 numbers"));
+
+  j = valid_scene();
+  j["input"]["scene"]["camera"] = {{"near", 2}, {"far", 1}};
+  CHECK_THAT(error_of(j, "a2"), Contains("input.scene: camera") && Contains("far > near"));
+
+  j = valid_scene();
+  j["input"]["positions"] = {{0, 0, 0}};  // the old input's fields are not a scene's
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.positions\"") && Contains("unknown field"));
+
+  j = valid_scene();
+  j["input"]["scene_file"] = "scenes/a2_two_triangles.json";
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.scene\"") && Contains("not both or neither"));
+
+  j = valid_scene();
+  j["input"].erase("scene");
+  j["input"]["scene_file"] = "scenes/no_such_scene.json";
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.scene_file\"") && Contains("no_such_scene.json: cannot open"));
+
+  j = valid_scene();
+  j["input"].erase("angle");
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.angle\": missing"));
+}
+
+TEST_CASE("loader: a scene that calls for what the driver does not draw is refused", "[grader][loader]") {
+  json j = valid_scene();
+  j["input"]["scene"]["effects"]["shading"] = "gouraud";
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.scene.effects.shading\"") && Contains("gouraud is not drawn"));
+
+  j = valid_scene();
+  j["input"]["scene"]["effects"]["visibility"] = "painter";
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.scene.effects.visibility\"") && Contains("painter is not drawn"));
+
+  j = valid_scene();
+  j["input"]["scene"]["lights"] = json::array({json::object()});
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.scene.lights\"") && Contains("no lighting"));
+
+  j = valid_scene();
+  j["input"]["scene"]["objects"][1]["material"] = json::object();
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.scene.objects[1].material\""));
+
+  j = valid_scene();  // the standard 4-sample positions: A2T3 is graded on the 2 x 2 grid
+  j["input"]["scene"]["effects"]["msaa"] = 4;
+  j["tasks"] = {"A2T3"};
+  j["name"] = "A2T3 a scene";
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.scene.effects.msaa\"") && Contains("\"sample_pattern\": \"grid\""));
+
+  j = valid_scene();
+  j["input"]["sample_pattern"] = "grid";
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.sample_pattern\"") && Contains("effects.msaa 4"));
+
+  j = valid_scene();  // a wireframe has one sample per pixel
+  j["input"]["scene"]["effects"] = {{"wireframe", true}, {"msaa", 2}};
+  CHECK_THAT(error_of(j, "a2"), Contains("\"input.scene.effects.msaa\"") && Contains("2 is not drawn"));
+
+  j = valid_scene();  // a scene file of the repository that calls for shading
+  j["input"].erase("scene");
+  j["input"]["scene_file"] = "scenes/lit_sphere_phong.json";
+  CHECK_THAT(error_of(j, "a2"),
+             Contains("\"input.scene_file\": scenes/lit_sphere_phong.json: effects.") && Contains("is not drawn"));
 }
