@@ -16,7 +16,7 @@
 #      `<build>/bin/grader grade` on the same sample;
 #   5. when grading times out, the grader fails on its own side (a broken test file) or is gone,
 #      run_autograder still writes results.json with score 0 and a message saying what went wrong.
-# The last line is PASSED or FAILED.
+# The last line is PASSED or FAILED. It took 756 s on 2 busy cores, 595 s of it setup.sh's build.
 set -Eeuo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -45,7 +45,7 @@ done
 [[ -n $hidden_test ]] || fail "$assignment has no hidden test to look for"
 reference_files=("$repo/reference/$assignment"/*.cpp)
 reference_file=$(basename "${reference_files[0]}")
-for wanted in setup.sh run_autograder assignment kit/CMakeLists.txt kit/framework/rasterizer.cpp \
+for wanted in setup.sh run_autograder assignment kit/CMakeLists.txt kit/install_missing_packages.sh kit/framework/rasterizer.cpp \
   kit/grader/cli/main.cpp "kit/reference/$assignment/$reference_file" "kit/grader/tests/$assignment/$hidden_test"; do
   grep -qxF "$wanted" <<<"$listing" || fail "the zip lacks $wanted"
 done
