@@ -18,10 +18,10 @@ catch_discover_tests(kit_export_tests TEST_PREFIX "kit/" PROPERTIES LABELS "grad
 # The Gradescope package run as Gradescope runs it, in a stand-in for /autograder
 # (gradescope_package.sh): setup.sh configures and builds the grader from the zip's sources, then
 # the samples of a1 are graded by run_autograder and by this build's grader, and the failures still
-# write results.json. The build inside takes most of its 13 minutes (756 s on 2 busy cores, 595 s
-# of it setup.sh), so Release only (no_asan): the package builds Release whatever this build is,
-# and under the sanitizers this build's grader would grade the samples several times slower for
-# no further coverage.
+# write results.json. The build inside takes most of its 7 to 13 minutes (416 to 756 s on 2 busy
+# cores, 336 to 595 s of it setup.sh), so Release only (no_asan): the package builds Release
+# whatever this build is, and under the sanitizers this build's grader would grade the samples
+# several times slower for no further coverage.
 add_test(NAME kit.gradescope_package_grades_the_samples_as_grader_grade
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gradescope_package.sh ${CMAKE_BINARY_DIR} a1)
 set_tests_properties(kit.gradescope_package_grades_the_samples_as_grader_grade

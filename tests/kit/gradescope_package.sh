@@ -16,7 +16,8 @@
 #      `<build>/bin/grader grade` on the same sample;
 #   5. when grading times out, the grader fails on its own side (a broken test file) or is gone,
 #      run_autograder still writes results.json with score 0 and a message saying what went wrong.
-# The last line is PASSED or FAILED. It took 756 s on 2 busy cores, 595 s of it setup.sh's build.
+# The last line is PASSED or FAILED. It took 416 to 756 s on 2 busy cores, 336 to 595 s of it
+# setup.sh's build.
 set -Eeuo pipefail
 
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
