@@ -45,8 +45,11 @@ evaluation evaluate(const test_spec& test, const std::filesystem::path& student_
 // Added by the evaluation side. A test of input kind "build" (the rubric's "submission format"
 // row) runs no driver: it passes, with full credit, exactly when every task file of the submission
 // compiled and the drivers linked. The infrastructure calls this for such tests instead of
-// evaluate() (which answers a build test with fraction 0 and a message saying so).
-evaluation evaluate_build(const test_spec& test, bool build_ok, const std::string& build_log);
+// evaluate() (which answers a build test with fraction 0 and a message saying so). When the
+// submission holds none of the task files (the stubs took their place), `all_missing` lists them:
+// nothing of the student's was built, and the test fails, naming them.
+evaluation evaluate_build(const test_spec& test, bool build_ok, const std::string& build_log,
+                          const std::vector<std::string>& all_missing = {});
 inline bool is_build_test(const test_spec& test) { return test.input.value("kind", "") == "build"; }
 
 }  // namespace grader

@@ -370,6 +370,8 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
     }
   }
   result.build_ok = build_ok;
+  const bool nothing_submitted = result.missing_files.size() == assignment.tasks.size();
+  const std::vector<std::string> none;
   const double built_s = seconds_since(start);
 
   // Every test: a sandboxed run, then the trusted comparison.
@@ -378,7 +380,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   parallel_for(context.tests.size(), jobs, [&](size_t i) {
     const prepared_test& t = context.tests[i];
     if (t.build) {
-      const evaluation e = evaluate_build(t.spec, build_ok, result.build_log);
+      const evaluation e = evaluate_build(t.spec, build_ok, result.build_log, nothing_submitted ? result.missing_files : none);
       test_result r;
       r.spec = t.spec;
       const double fraction = std::isfinite(e.fraction) ? std::clamp(e.fraction, 0.0, 1.0) : 0.0;

@@ -98,8 +98,17 @@ std::string credit_line(const test_spec& t, double fraction) {
 
 }  // namespace
 
-evaluation evaluate_build(const test_spec& test, bool build_ok, const std::string& build_log) {
+evaluation evaluate_build(const test_spec& test, bool build_ok, const std::string& build_log,
+                          const std::vector<std::string>& all_missing) {
   evaluation ev;
+  if (!all_missing.empty()) {
+    std::string files;
+    for (const std::string& f : all_missing) files += (files.empty() ? "" : ", ") + f;
+    ev.message = "Your submission holds none of this assignment's task files (" + files +
+                 "), so nothing of yours was built: the stubs were graded in their place. Submit the task "
+                 "files themselves (a folder or a .zip of them, or one file), with their names unchanged.";
+    return ev;
+  }
   ev.fraction = build_ok ? 1 : 0;
   ev.message = build_ok ? "Your files compile and link with the kit's build and declarations."
                         : "Your files do not build with the kit (the compiler's messages are below). Keep the "

@@ -389,6 +389,11 @@ TEST_CASE("build tests are scored from the build", "[grader][metric]") {
   CHECK(failed.fraction == 0);
   CHECK_THAT(failed.message, Contains("expected ';'"));
   CHECK(grader::evaluate(t, "", "", {}, {}, {}).fraction == 0);
+  // No task file submitted (the stubs stood in for all): no format points.
+  const auto nothing =
+      grader::evaluate_build(t, true, "", {"inside_triangle.cpp", "rasterize_triangle.cpp", "rasterize_triangle_msaa.cpp"});
+  CHECK(nothing.fraction == 0);
+  CHECK_THAT(nothing.message, Contains("none of this assignment's task files") && Contains("inside_triangle.cpp"));
 }
 
 TEST_CASE("output-only mistake models: positive n and f, black edges", "[grader][metric][mistakes]") {
