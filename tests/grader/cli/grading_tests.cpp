@@ -450,9 +450,12 @@ TEST_CASE("hostile: a crash is reported with its signal", "[grading][hostile]") 
 TEST_CASE("hostile: allocating without bound is stopped by the memory limit", "[grading][hostile][no_asan]") {
   const std::string prologue = "#include <cstring>\n#include <vector>";
   // The empty asm marks each block as used: without it the optimiser may drop the allocations.
+  // One byte of each block is written, not all of it: the address-space limit stops the program
+  // at 1 GiB either way, and filling 1 GiB page by page in every run took longer than the tests'
+  // 10 s time limit on a loaded machine (the time limit then stopped it first).
   const std::string allocate =
       "  std::vector<char*> blocks;\n  for (;;) {\n    char* b = new char[64 << 20];\n"
-      "    std::memset(b, 1, 64 << 20);\n    asm volatile(\"\" : : \"r\"(b) : \"memory\");\n    blocks.push_back(b);\n "
+      "    std::memset(b, 1, 1);\n    asm volatile(\"\" : : \"r\"(b) : \"memory\");\n    blocks.push_back(b);\n "
       " }";
   if (bubblewrap_works()) check_hostile(prologue, allocate, expect::a2t1_fails_at_run_time, "ran out of memory");
   check_hostile(prologue, allocate, expect::a2t1_fails_at_run_time, "ran out of memory", rlimits);
