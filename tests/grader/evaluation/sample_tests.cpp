@@ -89,7 +89,7 @@ TEST_CASE("each sample loses exactly the tests of its mistake, and they name it"
 }
 
 // Not run by default: `grader_evaluation_tests "[show]"` prints what each lost test tells a student.
-TEST_CASE("show the feedback of every sample's lost tests", "[.][show]") {
+TEST_CASE("show the feedback of every sample's lost tests", "[.][show][variants]") {
   for (const std::string& a : assignments()) {
     temp_dir dir("show_" + a);
     const std::vector<grader::test_spec> tests = tests_of(a);
