@@ -10,6 +10,14 @@ endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# ccache, where installed (setup.sh installs it): a rebuild after a fresh clone, in any folder,
+# takes seconds. Paths below the kit are hashed relative to it (CCACHE_BASEDIR) and the working
+# folder is not hashed (CCACHE_NOHASHDIR), so that two clones share one cache.
+find_program(KIT_CCACHE ccache)
+if(KIT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${KIT_CCACHE})
+endif()
+
 option(KIT_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 if(KIT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
