@@ -1,6 +1,7 @@
 // Every shipped test file, run through the reference driver: the reference scores full marks
-// against itself (and agrees with the geometry wherever a pixel is classified), every mistake
-// model's input runs, and the untouched stubs score nothing on any test (so every test can fail).
+// against itself (and agrees with the geometry wherever a pixel is classified), and every mistake
+// model's input runs. That the untouched stubs score nothing on any test (so every test can fail)
+// is tests/grader/cli/grading_tests.cpp's, through the whole grader.
 #include <catch2/catch.hpp>
 
 #include "support/assignments.h"
@@ -26,21 +27,6 @@ TEST_CASE("the reference scores full marks on every test, and its mistake models
       CHECK(ev.fraction == 1);
       CHECK_FALSE(ev.mistake);
       CHECK_THAT(ev.message, !Contains("note:") && !Contains("fault of the grader"));
-    }
-  }
-}
-
-TEST_CASE("the untouched stubs score nothing on any test: every test can fail", "[grader][reference][variants]") {
-  for (const std::string& a : assignments()) {
-    temp_dir dir("stubs_" + a);
-    for (const grader::test_spec& t : tests_of(a)) {
-      if (grader::is_build_test(t)) continue;
-      INFO(t.file.string());
-      const reference_run ref = run_reference(reference_driver(a), t, dir.path);
-      const grader::evaluation ev = grade(variant(a, "stubs", t), t, ref, dir.path, "stubs");
-      INFO(ev.message);
-      CHECK(ev.fraction == 0);
-      CHECK_FALSE(ev.mistake);
     }
   }
 }

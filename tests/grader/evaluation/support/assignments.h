@@ -1,6 +1,6 @@
 #pragma once
 
-// Test support: the assignments, their tests, their drivers and the variants built by CMake.
+// Test support: the assignments, their tests, and their reference drivers.
 
 #include <map>
 #include <string>
@@ -23,11 +23,6 @@ inline fs::path reference_driver(const std::string& a) {
 
 inline std::vector<grader::test_spec> tests_of(const std::string& a) {
   return grader::load_tests({fs::path(GRADER_TESTS_DIR) / a}, a);
-}
-
-// The driver with `sample`'s files for the tasks the test names (the reference's for the rest).
-inline fs::path variant(const std::string& a, const std::string& sample, const grader::test_spec& t) {
-  return fs::path(GRADER_VARIANT_DIR) / (a + "_" + sample + "_" + join_tasks(t.tasks));
 }
 
 }  // namespace grader_test
