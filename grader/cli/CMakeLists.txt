@@ -34,6 +34,7 @@ add_library(grader_cli STATIC
   submission_output.cpp
   symbols.cpp
   temp_dir.cpp
+  test_selection.cpp
   zip_archive.cpp)
 target_include_directories(grader_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(Threads REQUIRED)

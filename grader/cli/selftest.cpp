@@ -8,19 +8,12 @@
 #include "result_table.h"
 #include "submission_output.h"
 #include "temp_dir.h"
+#include "test_selection.h"
 
 namespace grader {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool contains(const std::vector<std::string>& items, const std::string& item) {
-  return std::find(items.begin(), items.end(), item) != items.end();
-}
-
-bool names_a_task_of(const test_spec& t, const std::vector<std::string>& tasks) {
-  return std::any_of(t.tasks.begin(), t.tasks.end(), [&](const std::string& id) { return contains(tasks, id); });
-}
 
 std::string indented(const std::string& text) {
   std::string result = "    ";
@@ -41,22 +34,10 @@ int run_selftest(const manifest& kit, const selftest_options& options, const san
       options.submission.empty() ? kit.root / "assignments" / options.assignment : options.submission;
   if (!fs::exists(submission)) throw std::invalid_argument("no such submission: " + submission.string());
   const fs::path out_dir = options.out.empty() ? kit.build_dir / "selftest" / options.assignment : options.out;
-  for (const std::string& id : options.tasks) {
-    if (std::none_of(assignment.tasks.begin(), assignment.tasks.end(), [&](const task_file& t) { return t.id == id; }))
-      throw std::invalid_argument("--task " + id + ": not a task of " + options.assignment);
-  }
-
   const auto is_public = [](const test_spec& t) { return t.visibility == visibility::visible; };
-  const std::vector<test_spec> all = load_assignment_tests(kit, options.assignment, options.extra_test_dirs);
-  for (const std::string& id : options.test_ids) {
-    if (std::none_of(all.begin(), all.end(), [&](const test_spec& t) { return t.id == id && is_public(t); }))
-      throw std::invalid_argument("--test " + id + ": not a public test of " + options.assignment +
-                                  " (grader list " + options.assignment + " shows them)");
-  }
-  const test_filter selected = [&](const test_spec& t) {
-    return is_public(t) && (options.tasks.empty() || names_a_task_of(t, options.tasks)) &&
-           (options.test_ids.empty() || contains(options.test_ids, t.id));
-  };
+  const test_filter selected =
+      selection_filter(options.selection, assignment, load_assignment_tests(kit, options.assignment, options.extra_test_dirs),
+                       is_public, "public test");
   const grading_context context =
       prepare_grading(kit, options.assignment, options.extra_test_dirs, options.jobs, box, &log, selected);
 

@@ -13,6 +13,7 @@
 
 #include "manifest.h"
 #include "sandbox.h"
+#include "test_selection.h"
 
 namespace grader {
 
@@ -20,8 +21,7 @@ struct selftest_options {
   std::string assignment;
   std::filesystem::path submission;            // empty: <kit>/assignments/<assignment>, the student's files
   std::filesystem::path out;                   // empty: <build>/selftest/<assignment>
-  std::vector<std::string> tasks;              // only the tests naming one of these task ids (empty: all)
-  std::vector<std::string> test_ids;           // only these tests (empty: all)
+  test_selection selection;                    // --task, --test
   std::vector<std::filesystem::path> extra_test_dirs;
   int jobs = 2;
 };

@@ -202,7 +202,7 @@ TEST_CASE("in kit mode selftest compares with the shipped outputs: the stubs fai
 
   grader::selftest_options options;
   options.assignment = "a0";
-  options.tasks = {"A0T1"};
+  options.selection.tasks = {"A0T1"};
   options.out = base / "scratch" / "selftest";
   std::ostringstream out, log;
   CHECK(grader::run_selftest(kit, options, grader::sandbox::instance(), out, log) == 1);
@@ -222,7 +222,7 @@ TEST_CASE("in kit mode selftest compares with the shipped outputs: the stubs fai
   test["id"] = "a0t1-changed";
   std::ofstream(extra / "a0t1-changed.json") << test.dump(2);
   options.extra_test_dirs = {extra};
-  options.test_ids = {"a0t1-changed"};
+  options.selection.test_ids = {"a0t1-changed"};
   try {
     grader::run_selftest(kit, options, grader::sandbox::instance(), out2, log);
     FAIL("a test without shipped outputs was graded");
