@@ -23,7 +23,7 @@ target_compile_definitions(grader_cli_tests PRIVATE
   KIT_ROOT="${KIT_ROOT}"
   GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json")
 add_dependencies(grader_cli_tests hostile_program kit_framework)
-catch_discover_tests(grader_cli_tests TEST_PREFIX "grader/cli/" PROPERTIES LABELS "grader")
+kit_catch_tests(grader_cli_tests PREFIX "grader/cli/" LABELS grader)
 
 # Whole gradings through build/bin/grader.
 add_executable(grader_grading_tests grading_tests.cpp gradescope_schema.cpp prairielearn_schema.cpp)
@@ -32,23 +32,16 @@ target_compile_definitions(grader_grading_tests PRIVATE
   GRADER_EXE="$<TARGET_FILE:grader>"
   GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json")
 add_dependencies(grader_grading_tests grader)
-# Tagged [no_asan] (run_tests.sh skips the label no_asan in the sanitizers' build):
+# Tags (tests/catch_tests.cmake): [slow] on every whole grading but a few quick ones (a crash, a
+# corrupt zip, usage errors); [no_asan] on those the sanitizer build does not run:
 # - allocating without bound: the sanitizers need terabytes of address space and the memory limit
 #   of that build is their own;
-# - the reference's full marks and the samples' scores through the whole grader: what they score
-#   does not depend on the build, and under ASan they took 13 of CI's minutes. The sanitizers
-#   still run the grader on the reference (selftest), the stubs, every hostile program and batch.
-catch_discover_tests(grader_grading_tests TEST_PREFIX "grader/cli/" TEST_SPEC "~[no_asan]"
-                     PROPERTIES LABELS "grader" TIMEOUT 900)
-catch_discover_tests(grader_grading_tests TEST_PREFIX "grader/cli/" TEST_SPEC "[no_asan]"
-                     TEST_LIST grader_no_asan_tests PROPERTIES LABELS "grader" TIMEOUT 900)
-# catch_discover_tests cannot pass a list of labels: no_asan is added once the tests are known.
-set(no_asan_labels "${CMAKE_CURRENT_BINARY_DIR}/grader_no_asan_labels.cmake")
-file(WRITE "${no_asan_labels}"
-     "foreach(test IN LISTS grader_no_asan_tests)\n"
-     "  set_tests_properties(\"\${test}\" PROPERTIES LABELS \"grader;no_asan\")\n"
-     "endforeach()\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${no_asan_labels}")
+# - what does not depend on the build and costs minutes under ASan: the reference's full marks and
+#   the samples' scores, the self-test, the tie rules, --tests, PrairieLearn's format, the sandbox's
+#   containment of each hostile program (the sandbox itself runs under the sanitizers in
+#   grader_cli_tests) and the batch killed and resumed. The sanitizers still grade the stubs of
+#   every assignment, a crashing submission, a corrupt zip, usage errors and a batch.
+kit_catch_tests(grader_grading_tests PREFIX "grader/cli/" LABELS grader TIMEOUT 900)
 
 # The handouts' rubric tables are what grader/rubrics and grader/tests say today (and each
 # rubric row's points are the sum of its tests').

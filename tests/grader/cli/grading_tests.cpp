@@ -70,10 +70,12 @@ grader::process_result run_grader(const std::vector<std::string>& args, const st
 }
 
 graded grade(const std::string& assignment, const fs::path& submission, const fs::path& out,
-             const std::vector<std::string>& env = {}) {
+             const std::vector<std::string>& env = {}, const std::vector<std::string>& selection = {}) {
   graded g;
   g.out = out;
-  g.run = run_grader({"grade", assignment, submission.string(), "--out", out.string(), "--jobs", "2"}, env);
+  std::vector<std::string> args = {"grade", assignment, submission.string(), "--out", out.string(), "--jobs", "2"};
+  args.insert(args.end(), selection.begin(), selection.end());
+  g.run = run_grader(args, env);
   INFO("grader said:\n" << g.run.out << g.run.err);
   REQUIRE(g.run.exited);
   REQUIRE(g.run.exit_code == 0);
@@ -112,13 +114,20 @@ fs::path hostile_submission(const fs::path& dir, const std::string& prologue, co
 
 enum class expect { a2t1_fails_at_run_time, a2t1_does_not_compile, full_marks };
 
+// The tests a hostile submission is graded on: two of A2T1's, one of each other task's and the
+// format test (grader grade --test), so that what A2T1's file does is seen to stay in A2T1's tests
+// without waiting for every A2T1 test to run out of time.
+const std::vector<std::string> hostile_tests = {"--test", "a2-format", "--test", "a2t1-ccw", "--test", "a2t1-cw",
+                                                "--test", "a2t2-small", "--test", "a2t3-edges"};
+
 // Grades the hostile submission and checks: exit 0, the schema, A2T1's tests failed with
 // `phrase` in their feedback (or all passed), every other test passed, the score the grader's.
 void check_hostile(const std::string& prologue, const std::string& initializer, expect outcome,
                    const std::string& phrase, const std::vector<std::string>& env = {}) {
   grader::temp_dir dir("grading-test-");
   const fs::path submission = hostile_submission(dir.path(), prologue, initializer);
-  const graded g = grade("a2", submission, dir.path() / "out", env);
+  const graded g = grade("a2", submission, dir.path() / "out", env, hostile_tests);
+  CHECK(g.results["tests"].size() == hostile_tests.size() / 2);
   double lost = 0;
   for (const json& t : g.results["tests"]) {
     const std::string name = t["name"];
@@ -146,7 +155,7 @@ bool landlock_works() { return grader::landlock_ruleset::abi() > 0; }
 
 }  // namespace
 
-TEST_CASE("grading: the reference's task files score full marks", "[grading][no_asan]") {
+TEST_CASE("grading: the reference's task files score full marks", "[grading][slow][no_asan]") {
   for (const std::string a : {"a0", "a1", "a2", "a3"}) {
     INFO(a);
     grader::temp_dir dir("grading-test-");
@@ -161,7 +170,7 @@ TEST_CASE("grading: the reference's task files score full marks", "[grading][no_
   }
 }
 
-TEST_CASE("grading: the untouched stubs get no task points and the grader does not fail", "[grading]") {
+TEST_CASE("grading: the untouched stubs score nothing on any test and the grader does not fail", "[grading][slow]") {
   for (const std::string a : {"a0", "a1", "a2", "a3"}) {
     INFO(a);
     grader::temp_dir dir("grading-test-");
@@ -172,7 +181,10 @@ TEST_CASE("grading: the untouched stubs get no task points and the grader does n
       if (is_build_test(t)) {
         CHECK(t["status"] == "passed");  // the stubs build: the format points only
       } else {
+        // Every test can fail: the stubs score nothing on each, and are no classic mistake.
+        CHECK(t["score"] == 0);
         task_points += t["score"].get<double>();
+        for (const json& tag : t["tags"]) CHECK(tag.get<std::string>().rfind("mistake:", 0) != 0);
       }
     }
     CHECK(task_points == 0);
@@ -183,7 +195,7 @@ TEST_CASE("grading: the untouched stubs get no task points and the grader does n
 
 // The self-test: the public tests only, through the same grading; exit 0 exactly when all pass.
 TEST_CASE("selftest: the reference passes every public test, the stubs fail every one but the format's",
-          "[grading][selftest]") {
+          "[grading][slow][selftest][no_asan]") {
   for (const std::string a : {"a0", "a1", "a2", "a3"}) {
     INFO(a);
     grader::temp_dir dir("selftest-test-");
@@ -302,7 +314,7 @@ promise read_promise(const fs::path& readme, const std::vector<std::string>& ids
 
 }  // namespace
 
-TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][samples][no_asan]") {
+TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][slow][samples][no_asan]") {
   for (const std::string a : {"a0", "a1", "a2", "a3"}) {
     const fs::path samples = kit().root / "grader" / "samples" / a;
     if (!fs::is_directory(samples)) continue;
@@ -321,20 +333,23 @@ TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][
       const promise p = read_promise(entry.path() / "README.md", ids);
       grader::temp_dir dir("grading-test-");
       const graded g = grade(a, entry.path(), dir.path() / "out");
-      bool named = false;
       for (const json& t : g.results["tests"]) {
         const std::string id = id_of[t["name"]];
         INFO(id << ": " << t["output"]);
         const bool lost = p.lost.count(id) > 0;
         CHECK(t["status"] == (lost ? "failed" : "passed"));
-        if (lost && has_tag(t, "mistake:" + p.mistake)) named = true;
+        // Every lost test names the sample's mistake (the README's "each naming ..."), and no
+        // other mistake is named anywhere.
+        if (lost) CHECK(has_tag(t, "mistake:" + p.mistake));
+        for (const json& tag : t["tags"]) {
+          if (tag.get<std::string>().rfind("mistake:", 0) == 0) CHECK(tag == "mistake:" + p.mistake);
+        }
       }
       if (p.loses_nothing) {
         CHECK(g.results["score"].get<double>() == Approx(max_score(g.results)));
       } else {
         INFO("the mistake " << p.mistake);
         CHECK(!p.mistake.empty());
-        CHECK(named);
       }
     }
   }
@@ -425,14 +440,14 @@ void check_tie_rule(const std::string& edge_rule, const std::string& phrase) {
 }  // namespace
 
 TEST_CASE("grading: ties on shared edges: strict or inclusive loses the mesh tests, a consistent rule does not",
-          "[grading][ties]") {
+          "[grading][slow][ties][no_asan]") {
   check_tie_rule("if (e <= 0) return false;", "your inside test is strict on every edge");
   check_tie_rule("if (e < 0) return false;", "your inside test includes every edge");
   // No top-left rule, but every shared edge still in exactly one triangle: its mirror image.
   check_tie_rule("if (e < 0 || (e == 0 && !bottom_right(from, to))) return false;", "");
 }
 
-TEST_CASE("hostile: an endless loop fails A2T1's tests only", "[grading][hostile]") {
+TEST_CASE("hostile: an endless loop fails A2T1's tests only", "[grading][slow][hostile][no_asan]") {
   const std::string loop = "  for (volatile unsigned long n = 0;; n = n + 1) {}";
   if (bubblewrap_works()) check_hostile("", loop, expect::a2t1_fails_at_run_time, "endless loop");
   check_hostile("", loop, expect::a2t1_fails_at_run_time, "endless loop", rlimits);
@@ -447,7 +462,7 @@ TEST_CASE("hostile: a crash is reported with its signal", "[grading][hostile]") 
   check_hostile("", crash, expect::a2t1_fails_at_run_time, phrase, rlimits);
 }
 
-TEST_CASE("hostile: allocating without bound is stopped by the memory limit", "[grading][hostile][no_asan]") {
+TEST_CASE("hostile: allocating without bound is stopped by the memory limit", "[grading][slow][hostile][no_asan]") {
   const std::string prologue = "#include <cstring>\n#include <vector>";
   // The empty asm marks each block as used: without it the optimiser may drop the allocations.
   // One byte of each block is written, not all of it: the address-space limit stops the program
@@ -461,15 +476,15 @@ TEST_CASE("hostile: allocating without bound is stopped by the memory limit", "[
   check_hostile(prologue, allocate, expect::a2t1_fails_at_run_time, "ran out of memory", rlimits);
 }
 
-TEST_CASE("hostile: a fork bomb is contained", "[grading][hostile]") {
+TEST_CASE("hostile: a fork bomb is contained", "[grading][slow][hostile][no_asan]") {
   const std::string prologue = "#include <unistd.h>";
   const std::string bomb = "  for (;;) ::fork();";
-  // In the best mode only: each of A2T1's tests keeps both cores busy until its wall-clock limit.
+  // In the best mode only: each A2T1 test graded keeps both cores busy until its wall-clock limit.
   // The rlimits mode's containment is tested in sandbox_tests.cpp.
   check_hostile(prologue, bomb, expect::a2t1_fails_at_run_time, "endless loop");
 }
 
-TEST_CASE("hostile: a huge file stops at the file-size limit", "[grading][hostile]") {
+TEST_CASE("hostile: a huge file stops at the file-size limit", "[grading][slow][hostile][no_asan]") {
   const std::string prologue = "#include <cstdio>";
   const std::string huge =
       "  static char block[1 << 20];\n  std::FILE* f = std::fopen(\"huge.bin\", \"wb\");\n"
@@ -478,14 +493,14 @@ TEST_CASE("hostile: a huge file stops at the file-size limit", "[grading][hostil
   check_hostile(prologue, huge, expect::a2t1_fails_at_run_time, "file larger than 64 MiB", rlimits);
 }
 
-TEST_CASE("hostile: flooding stdout is stopped at the output limit", "[grading][hostile]") {
+TEST_CASE("hostile: flooding stdout is stopped at the output limit", "[grading][slow][hostile][no_asan]") {
   const std::string prologue = "#include <cstdio>";
   const std::string flood = "  for (;;) std::fputs(\"all work and no play makes a dull rasterizer\\n\", stdout);";
   if (bubblewrap_works()) check_hostile(prologue, flood, expect::a2t1_fails_at_run_time, "printed more than 16 MiB");
   check_hostile(prologue, flood, expect::a2t1_fails_at_run_time, "printed more than 16 MiB", rlimits);
 }
 
-TEST_CASE("hostile: including a reference file fails at compile time", "[grading][hostile]") {
+TEST_CASE("hostile: including a reference file fails at compile time", "[grading][slow][hostile][no_asan]") {
   const std::string relative = "#include \"../../reference/a2/pixel_box.h\"";
   const std::string absolute = "#include \"" + (kit().root / "reference" / "a2" / "pixel_box.h").string() + "\"";
   const std::string tests = "#include \"" + (kit().root / "grader" / "tests" / "a2" / "a2t1-cw.json").string() + "\"";
@@ -500,7 +515,7 @@ TEST_CASE("hostile: including a reference file fails at compile time", "[grading
   check_hostile(absolute, "", expect::a2t1_does_not_compile, "outside the files a submission may use", bare_rlimits);
 }
 
-TEST_CASE("hostile: reading the reference, the hidden tests or the cache at run time fails", "[grading][hostile]") {
+TEST_CASE("hostile: reading the reference, the hidden tests or the cache at run time fails", "[grading][slow][hostile][no_asan]") {
   if (!bubblewrap_works() && !landlock_works()) {
     WARN("neither bubblewrap nor Landlock works here; the bare rlimits mode cannot hide files");
     return;
@@ -518,7 +533,7 @@ TEST_CASE("hostile: reading the reference, the hidden tests or the cache at run 
   if (landlock_works()) check_hostile(prologue, reads, expect::full_marks, "", rlimits);
 }
 
-TEST_CASE("hostile: no network connection can be made", "[grading][hostile]") {
+TEST_CASE("hostile: no network connection can be made", "[grading][slow][hostile][no_asan]") {
   const int listener = ::socket(AF_INET, SOCK_STREAM, 0);
   REQUIRE(listener >= 0);
   sockaddr_in address{};
@@ -542,7 +557,7 @@ TEST_CASE("hostile: no network connection can be made", "[grading][hostile]") {
   ::close(listener);
 }
 
-TEST_CASE("hostile: a results.json written by the submission is ignored", "[grading][hostile]") {
+TEST_CASE("hostile: a results.json written by the submission is ignored", "[grading][slow][hostile][no_asan]") {
   grader::temp_dir dir("grading-test-");
   const fs::path out = dir.path() / "out";
   const std::string prologue = "#include <fstream>";
@@ -558,14 +573,14 @@ TEST_CASE("hostile: a results.json written by the submission is ignored", "[grad
     if (!env.empty() && ::geteuid() != 0 && !landlock_works()) continue;  // the same user could write there
     INFO((env.empty() ? "bubblewrap" : "rlimits"));
     fs::remove_all(out);
-    const graded g = grade("a2", submission, out, env);
+    const graded g = grade("a2", submission, out, env, hostile_tests);
     CHECK(g.results["score"].get<double>() == Approx(max_score(g.results)));
-    CHECK(g.results["tests"].size() > 10);
+    CHECK(g.results["tests"].size() == hostile_tests.size() / 2);
     CHECK(grader::read_file(out / "report.html").find("<!DOCTYPE html>") == 0);
   }
 }
 
-TEST_CASE("hostile: calling another task's function links your own, not the reference's", "[grading][hostile]") {
+TEST_CASE("hostile: calling another task's function links your own, not the reference's", "[grading][slow][hostile][no_asan]") {
   // get_model_matrix (A1T1) as get_rotation (A1T3) about z: with the reference's A1T3 it would
   // score A1T1's points with the reference's code. A1T3 comes after A1T1, so the submission's own
   // (here the untouched stub) is linked instead, and the feedback says so.
@@ -595,7 +610,7 @@ TEST_CASE("hostile: calling another task's function links your own, not the refe
   CHECK(h.results["score"].get<double>() == Approx(max_score(h.results)));
 }
 
-TEST_CASE("grading: --tests adds a folder of test files", "[grading]") {
+TEST_CASE("grading: --tests adds a folder of test files", "[grading][slow][no_asan]") {
   grader::temp_dir dir("grading-test-");
   const fs::path extra = dir.path() / "more-tests";
   fs::create_directories(extra);
@@ -639,7 +654,7 @@ TEST_CASE("grading: a corrupt zip is graded zero with a clear message", "[gradin
 }
 
 // Release only: a0's grading takes 15 s in Release (the reference cached), more under the sanitizers.
-TEST_CASE("grading: --format prairielearn writes PrairieLearn's results.json", "[grading][prairielearn][no_asan]") {
+TEST_CASE("grading: --format prairielearn writes PrairieLearn's results.json", "[grading][slow][prairielearn][no_asan]") {
   grader::temp_dir dir("grading-test-");
   const fs::path out = dir.path() / "out";
   const grader::process_result run = run_grader({"grade", "a0", (kit().root / "grader/samples/a0/correct").string(),
@@ -668,6 +683,12 @@ TEST_CASE("grading: usage errors exit with status 2, and say why", "[grading]") 
   CHECK(option.exit_code == 2);
   const grader::process_result no_tests = run_grader({"grade", "a2", dir.path().string(), "--tests", "/nonexistent"});
   CHECK(no_tests.exit_code == 2);
+  const grader::process_result test = run_grader({"grade", "a2", dir.path().string(), "--test", "a2t9-none"});
+  CHECK(test.exit_code == 2);
+  CHECK(test.err.find("--test a2t9-none: not a test of a2") != std::string::npos);
+  const grader::process_result task = run_grader({"grade", "a2", dir.path().string(), "--task", "A1T1"});
+  CHECK(task.exit_code == 2);
+  CHECK(task.err.find("--task A1T1: not a task of a2") != std::string::npos);
   const grader::process_result list = run_grader({"list"});
   CHECK(list.exit_code == 0);
   CHECK(list.out.find("A2T1  inside_triangle.cpp") != std::string::npos);
@@ -707,7 +728,7 @@ size_t leftovers(const fs::path& out) {
 
 }  // namespace
 
-TEST_CASE("batch: every submission graded, a gradebook, already graded ones skipped", "[grading][batch]") {
+TEST_CASE("batch: every submission graded, a gradebook, already graded ones skipped", "[grading][slow][batch]") {
   grader::temp_dir dir("batch-test-");
   const fs::path folder = batch_folder(dir.path(), 2);
   const fs::path out = dir.path() / "results";
@@ -742,7 +763,7 @@ TEST_CASE("batch: every submission graded, a gradebook, already graded ones skip
   CHECK(leftovers(out) == 0);
 }
 
-TEST_CASE("batch: killed with SIGKILL and restarted, every submission is graded once", "[grading][batch]") {
+TEST_CASE("batch: killed with SIGKILL and restarted, every submission is graded once", "[grading][slow][batch][no_asan]") {
   grader::temp_dir dir("batch-test-");
   const fs::path folder = batch_folder(dir.path(), 5);
   const fs::path out = dir.path() / "results";

@@ -32,8 +32,11 @@ int main(int argc, char** argv) {
   if (mode == "allocate") {
     std::vector<char*> blocks;
     for (;;) {
+      // One byte of each block is written: the address-space limit stops it either way, and
+      // faulting in every page took longer than the 10 s wall-clock limit on a loaded machine.
       char* block = new char[64 << 20];
-      std::memset(block, 1, 64 << 20);
+      std::memset(block, 1, 1);
+      asm volatile("" : : "r"(block) : "memory");
       blocks.push_back(block);
     }
   }
