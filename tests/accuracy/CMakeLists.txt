@@ -13,7 +13,7 @@ add_executable(accuracy_tests coverage_area_tests.cpp edge_sampling_error_tests.
                               ground_truth_tests.cpp)
 target_link_libraries(accuracy_tests PRIVATE kit_accuracy kit_catch_main)
 target_compile_definitions(accuracy_tests PRIVATE KIT_SCENES_DIR="${KIT_ROOT}/scenes")
-catch_discover_tests(accuracy_tests TEST_PREFIX "accuracy/" PROPERTIES LABELS "accuracy")
+kit_catch_tests(accuracy_tests PREFIX "accuracy/" LABELS accuracy)
 
 #   accuracy_bench  a command, not a test: every quality setting's error against the ground truth
 #                   beside its time, on the bundled stress scenes (docs/accuracy.md)

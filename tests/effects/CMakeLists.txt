@@ -4,7 +4,7 @@ add_executable(effects_tests effects_counters_tests.cpp effects_image_tests.cpp 
                              texture_sampling_tests.cpp)
 target_link_libraries(effects_tests PRIVATE kit_effects kit_catch_main)
 target_compile_definitions(effects_tests PRIVATE KIT_SCENES_DIR="${KIT_ROOT}/scenes")
-catch_discover_tests(effects_tests TEST_PREFIX "effects/" PROPERTIES LABELS "effects")
+kit_catch_tests(effects_tests PREFIX "effects/" LABELS effects)
 
 # a2 --scene names the effects of the scene it does not draw.
 if(TARGET a2_reference)

@@ -16,11 +16,11 @@ add_executable(framework_tests
   ${KIT_ROOT}/framework/fill_not_linked.cpp)
 target_include_directories(framework_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(framework_tests PRIVATE kit_framework kit_catch_main)
-catch_discover_tests(framework_tests TEST_PREFIX "framework/" PROPERTIES LABELS "framework")
+kit_catch_tests(framework_tests PREFIX "framework/" LABELS framework)
 
 add_executable(framework_pipeline_tests
   camera_plane_tests.cpp
   clear_tests.cpp)
 target_include_directories(framework_pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(framework_pipeline_tests PRIVATE a2_tasks_reference kit_framework kit_catch_main)
-catch_discover_tests(framework_pipeline_tests TEST_PREFIX "framework/" PROPERTIES LABELS "framework")
+kit_catch_tests(framework_pipeline_tests PREFIX "framework/" LABELS framework)

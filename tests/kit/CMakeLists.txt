@@ -13,16 +13,14 @@ target_link_libraries(kit_export_tests PRIVATE grader_cli grader_evaluation kit_
 target_compile_definitions(kit_export_tests PRIVATE GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json"
                                                     KIT_MODE_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}/kit-mode")
 add_dependencies(kit_export_tests kit_framework)
-catch_discover_tests(kit_export_tests TEST_PREFIX "kit/" PROPERTIES LABELS "grader" TIMEOUT 900)
+kit_catch_tests(kit_export_tests PREFIX "kit/" LABELS kit TIMEOUT 900)
 
 # The Gradescope package run as Gradescope runs it, in a stand-in for /autograder
 # (gradescope_package.sh): setup.sh configures and builds the grader from the zip's sources, then
 # the samples of a1 are graded by run_autograder and by this build's grader, and the failures still
-# write results.json. The build inside takes most of its 7 to 13 minutes (416 to 756 s on 2 busy
-# cores, 336 to 595 s of it setup.sh), so Release only (no_asan): the package builds Release
-# whatever this build is, and under the sanitizers this build's grader would grade the samples
-# several times slower for no further coverage.
+# write results.json. The build inside takes most of its time (slow); the student kit's tests run
+# in the Release build only (tests/CMakeLists.txt).
 add_test(NAME kit.gradescope_package_grades_the_samples_as_grader_grade
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gradescope_package.sh ${CMAKE_BINARY_DIR} a1)
 set_tests_properties(kit.gradescope_package_grades_the_samples_as_grader_grade
-                     PROPERTIES LABELS "grader;no_asan" TIMEOUT 2400)
+                     PROPERTIES LABELS "kit;slow" TIMEOUT 2400)

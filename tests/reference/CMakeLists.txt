@@ -3,7 +3,7 @@
 add_executable(reference_a1_tests a1_matrix_tests.cpp)
 target_include_directories(reference_a1_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
 target_link_libraries(reference_a1_tests PRIVATE a1_tasks_reference kit_framework kit_catch_main)
-catch_discover_tests(reference_a1_tests TEST_PREFIX "reference/" PROPERTIES LABELS "reference")
+kit_catch_tests(reference_a1_tests PREFIX "reference/" LABELS reference)
 
 add_executable(reference_a2_tests
   a2_scene_tests.cpp
@@ -11,8 +11,8 @@ add_executable(reference_a2_tests
   msaa_tests.cpp)
 target_include_directories(reference_a2_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
 target_link_libraries(reference_a2_tests PRIVATE a2_tasks_reference kit_framework kit_catch_main)
-catch_discover_tests(reference_a2_tests TEST_PREFIX "reference/" PROPERTIES LABELS "reference")
+kit_catch_tests(reference_a2_tests PREFIX "reference/" LABELS reference)
 
 add_executable(reference_a3_tests a3_shading_tests.cpp)
 target_link_libraries(reference_a3_tests PRIVATE a3_tasks_reference kit_framework kit_catch_main)
-catch_discover_tests(reference_a3_tests TEST_PREFIX "reference/" PROPERTIES LABELS "reference")
+kit_catch_tests(reference_a3_tests PREFIX "reference/" LABELS reference)

@@ -8,41 +8,45 @@ add_executable(robustness_coverage_tests coverage_tests.cpp batch_coverage_tests
 target_include_directories(robustness_coverage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                              ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
 target_link_libraries(robustness_coverage_tests PRIVATE kit_framework kit_catch_main)
-catch_discover_tests(robustness_coverage_tests TEST_PREFIX "robustness/" PROPERTIES LABELS "robustness")
+kit_catch_tests(robustness_coverage_tests PREFIX "robustness/" LABELS robustness)
 
-# Mesa's llvmpipe through EGL's surfaceless platform and OpenGL ES 2 (Debian: libegl-mesa0,
-# libgl1-mesa-dri, libegl-dev, libgles-dev), for the oracle and the benchmark.
-# (CMake's FindOpenGL knows GLES2 only from 3.27: pkg-config finds both.)
-find_package(PkgConfig)
-if(PkgConfig_FOUND)
-  pkg_check_modules(KIT_EGL_GLES IMPORTED_TARGET egl glesv2)
-endif()
-if(KIT_EGL_GLES_FOUND)
-  add_library(kit_llvmpipe_renderer STATIC llvmpipe_renderer.cpp)
-  target_include_directories(kit_llvmpipe_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(kit_llvmpipe_renderer PUBLIC PkgConfig::KIT_EGL_GLES Eigen3::Eigen)
+# The llvmpipe oracle and the benchmarks: Release only (the oracle is no_asan, below; the
+# benchmarks are commands, not tests).
+if(NOT KIT_SANITIZE)
+  # Mesa's llvmpipe through EGL's surfaceless platform and OpenGL ES 2 (Debian: libegl-mesa0,
+  # libgl1-mesa-dri, libegl-dev, libgles-dev), for the oracle and the benchmark.
+  # (CMake's FindOpenGL knows GLES2 only from 3.27: pkg-config finds both.)
+  find_package(PkgConfig)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(KIT_EGL_GLES IMPORTED_TARGET egl glesv2)
+  endif()
+  if(KIT_EGL_GLES_FOUND)
+    add_library(kit_llvmpipe_renderer STATIC llvmpipe_renderer.cpp)
+    target_include_directories(kit_llvmpipe_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(kit_llvmpipe_renderer PUBLIC PkgConfig::KIT_EGL_GLES Eigen3::Eigen)
 
-  #   robustness_llvmpipe_oracle  coverage by the exact core against llvmpipe's, pixel for pixel
-  # Skipped (exit status 77) where EGL or llvmpipe cannot be opened at run time. Labelled no_asan:
-  # Mesa's driver allocates what it never frees (LeakSanitizer reports it at exit) and its
-  # LLVM-compiled code is not instrumented.
-  add_executable(robustness_llvmpipe_oracle llvmpipe_oracle.cpp)
-  target_link_libraries(robustness_llvmpipe_oracle PRIVATE kit_llvmpipe_renderer kit_framework)
-  add_test(NAME robustness/llvmpipe_oracle COMMAND robustness_llvmpipe_oracle)
-  set_tests_properties(robustness/llvmpipe_oracle PROPERTIES LABELS "robustness;no_asan" SKIP_RETURN_CODE 77)
-endif()
+    #   robustness_llvmpipe_oracle  coverage by the exact core against llvmpipe's, pixel for pixel
+    # Skipped (exit status 77) where EGL or llvmpipe cannot be opened at run time. Labelled no_asan:
+    # Mesa's driver allocates what it never frees (LeakSanitizer reports it at exit) and its
+    # LLVM-compiled code is not instrumented.
+    add_executable(robustness_llvmpipe_oracle llvmpipe_oracle.cpp)
+    target_link_libraries(robustness_llvmpipe_oracle PRIVATE kit_llvmpipe_renderer kit_framework)
+    add_test(NAME robustness/llvmpipe_oracle COMMAND robustness_llvmpipe_oracle)
+    set_tests_properties(robustness/llvmpipe_oracle PROPERTIES LABELS "robustness;no_asan" SKIP_RETURN_CODE 77)
+  endif()
 
-add_executable(raster_bench raster_bench.cpp)
-target_include_directories(raster_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raster_bench PRIVATE kit_framework)
-if(KIT_EGL_GLES_FOUND)
-  target_link_libraries(raster_bench PRIVATE kit_llvmpipe_renderer)
-  target_compile_definitions(raster_bench PRIVATE KIT_HAVE_LLVMPIPE)
-else()
-  message(STATUS "EGL or OpenGL ES 2 not found: the llvmpipe oracle is skipped (Debian: libegl-dev libgles-dev)")
-  add_test(NAME robustness/llvmpipe_oracle
-           COMMAND ${CMAKE_COMMAND} -E echo "skipped: EGL or OpenGL ES 2 (pkg-config egl glesv2) was not found when configuring")
-  set_tests_properties(robustness/llvmpipe_oracle PROPERTIES LABELS "robustness;no_asan" SKIP_REGULAR_EXPRESSION "skipped")
+  add_executable(raster_bench raster_bench.cpp)
+  target_include_directories(raster_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(raster_bench PRIVATE kit_framework)
+  if(KIT_EGL_GLES_FOUND)
+    target_link_libraries(raster_bench PRIVATE kit_llvmpipe_renderer)
+    target_compile_definitions(raster_bench PRIVATE KIT_HAVE_LLVMPIPE)
+  else()
+    message(STATUS "EGL or OpenGL ES 2 not found: the llvmpipe oracle is skipped (Debian: libegl-dev libgles-dev)")
+    add_test(NAME robustness/llvmpipe_oracle
+             COMMAND ${CMAKE_COMMAND} -E echo "skipped: EGL or OpenGL ES 2 (pkg-config egl glesv2) was not found when configuring")
+    set_tests_properties(robustness/llvmpipe_oracle PROPERTIES LABELS "robustness;no_asan" SKIP_REGULAR_EXPRESSION "skipped")
+  endif()
 endif()
 
 #   robustness_pipeline_tests   beyond coverage: near-plane clipping, perspective-correct
@@ -59,11 +63,13 @@ add_executable(robustness_pipeline_tests
 target_include_directories(robustness_pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                              ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
 target_link_libraries(robustness_pipeline_tests PRIVATE a2_tasks_reference kit_framework kit_catch_main)
-catch_discover_tests(robustness_pipeline_tests TEST_PREFIX "robustness/" PROPERTIES LABELS "robustness")
+kit_catch_tests(robustness_pipeline_tests PREFIX "robustness/" LABELS robustness)
 
-#   depth_precision             a command, not a test: the smallest separable distance in the
-#                               float depth buffer against the distance from the eye, as the
-#                               tables of docs/robustness.md
-add_executable(depth_precision depth_precision_main.cpp)
-target_include_directories(depth_precision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
-target_link_libraries(depth_precision PRIVATE a2_tasks_reference kit_framework)
+if(NOT KIT_SANITIZE)
+  #   depth_precision             a command, not a test: the smallest separable distance in the
+  #                               float depth buffer against the distance from the eye, as the
+  #                               tables of docs/robustness.md
+  add_executable(depth_precision depth_precision_main.cpp)
+  target_include_directories(depth_precision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
+  target_link_libraries(depth_precision PRIVATE a2_tasks_reference kit_framework)
+endif()

@@ -3,7 +3,7 @@
 add_executable(scene_tests scene_loader_tests.cpp scene_error_tests.cpp procedural_mesh_tests.cpp obj_mesh_tests.cpp)
 target_link_libraries(scene_tests PRIVATE kit_scene kit_catch_main)
 target_compile_definitions(scene_tests PRIVATE KIT_SCENES_DIR="${KIT_ROOT}/scenes")
-catch_discover_tests(scene_tests TEST_PREFIX "scene/" PROPERTIES LABELS "scene")
+kit_catch_tests(scene_tests PREFIX "scene/" LABELS scene)
 
 # apps.<app>.scene_file_draws_the_course_scene: <app> --scene FILE writes the same PNG as <app>.
 set(same_png ${CMAKE_CURRENT_SOURCE_DIR}/same_png.sh)
