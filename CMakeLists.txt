@@ -36,12 +36,18 @@ include(Catch)
 include(framework/kit.cmake)
 
 add_subdirectory(framework)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools AND NOT KIT_SANITIZE)
   add_subdirectory(tools)
 endif()
 foreach(assignment a0 a1 a2 a3)
   add_subdirectory(assignments/${assignment})
 endforeach()
+# kit_apps: every assignment's app and its reference, what setup.sh builds besides the grader.
+get_property(kit_app_targets GLOBAL PROPERTY KIT_APPS)
+add_custom_target(kit_apps)
+if(kit_app_targets)
+  add_dependencies(kit_apps ${kit_app_targets})
+endif()
 # The grader builds in the student kit too (grader export-kit, no reference/): there it runs only
 # `grader selftest`, on the expected outputs shipped with the kit.
 add_subdirectory(grader)

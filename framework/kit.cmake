@@ -90,7 +90,10 @@ function(kit_assignment name)
     target_include_directories(${objects} PUBLIC ${include_dirs})
     target_link_libraries(${objects} PUBLIC kit_framework)
 
-    if(ARG_APP)
+    # The sanitizer build (KIT_SANITIZE) tests the framework, the grader and the task code, not the
+    # apps (tests/CMakeLists.txt).
+    if(ARG_APP AND NOT KIT_SANITIZE)
+      set_property(GLOBAL APPEND PROPERTY KIT_APPS ${name}${suffix})
       add_executable(${name}${suffix} ${ARG_APP})
       target_link_libraries(${name}${suffix} PRIVATE ${objects} kit_framework)
       if(ARG_SCENES)

@@ -24,16 +24,9 @@ begin() {
   echo "==> $1"
 }
 
-# The compiler and CMake, the libraries the build finds (the top CMakeLists.txt also finds
-# Catch2), bubblewrap for the grader's sandbox and unzip for submitted .zip files. The repository's
-# own setup.sh lists these and what its tests use besides.
-packages=(
-  build-essential cmake pkg-config
-  libeigen3-dev libopencv-dev catch2 libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
-  bubblewrap unzip
-)
+# What building the grader and grading need (install_missing_packages.sh lists them).
 begin "checking the Debian packages"
-bash "$source/kit/install_missing_packages.sh" "${packages[@]}"
+bash "$source/kit/install_missing_packages.sh" build
 
 begin "configuring $build (Release)"
 cmake -S "$source/kit" -B "$build" -DCMAKE_BUILD_TYPE=Release
