@@ -71,7 +71,11 @@ function(kit_assignment name)
   set_property(GLOBAL PROPERTY KIT_${name}_FILLS ${fills})
   kit_include_dirs(${name} include_dirs)
 
+  # The sanitizer build tests the reference's task code, not the stubs (it builds no app).
   set(variants student)
+  if(KIT_SANITIZE)
+    set(variants "")
+  endif()
   if(KIT_HAS_REFERENCE)
     list(APPEND variants reference)
   endif()

@@ -17,6 +17,11 @@ function(kit_catch_tests target)
   set(label_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_tag_labels.cmake")
   file(GENERATE OUTPUT "${label_file}" CONTENT "# The CTest labels of ${target}'s Catch tags (tests/catch_tests.cmake).
 if(EXISTS \"$<TARGET_FILE:${target}>\")
+  execute_process(COMMAND \"$<TARGET_FILE:${target}>\" --list-test-names-only OUTPUT_VARIABLE all)
+  if(all MATCHES \";\")
+    message(FATAL_ERROR \"${target}: a Catch test case's name holds a ';', which catch_discover_tests splits into \"
+                        \"two CTest tests that run nothing: rename it\")
+  endif()
   set(tagged \"\")
   foreach(tag ${KIT_CATCH_TAG_LABELS})
     execute_process(COMMAND \"$<TARGET_FILE:${target}>\" \"[\${tag}]~[.]\" --list-test-names-only

@@ -78,7 +78,9 @@ int run_batch(const manifest& kit, const batch_options& options, const sandbox& 
       << entries.size() - pending.size() << " already graded" << (options.force ? "" : " (--force grades them again)")
       << ", " << pending.size() << " to grade with " << options.jobs << " job(s)\n";
 
-  const grading_context context = prepare_grading(kit, options.assignment, options.test_dirs, options.jobs, box, &log);
+  const grading_context context =
+      prepare_grading(kit, options.assignment, options.test_dirs, options.jobs, box, &log,
+                      selection_filter(options.selection, kit, options.assignment, options.test_dirs));
   std::vector<test_spec> tests;
   for (const prepared_test& t : context.tests) tests.push_back(t.spec);
   const double max = max_points(tests);

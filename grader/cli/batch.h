@@ -13,6 +13,7 @@
 
 #include "manifest.h"
 #include "sandbox.h"
+#include "test_selection.h"
 
 namespace grader {
 
@@ -22,6 +23,7 @@ struct batch_options {
   int jobs = 1;
   bool force = false;
   std::vector<std::filesystem::path> test_dirs;
+  test_selection selection;  // --task, --test
 };
 
 struct batch_entry {

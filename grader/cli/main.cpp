@@ -68,8 +68,11 @@ int main(int argc, char** argv) {
   grade->add_option("--jobs", jobs, "Parallel compiles and runs")->check(CLI::Range(1, 64));
   std::string format = "gradescope";
   test_selection graded;
-  grade->add_option("--task", graded.tasks, "Only the tests of this task id, e.g. A2T1 (repeatable)");
-  grade->add_option("--test", graded.test_ids, "Only this test id (repeatable; grader list shows them)");
+  const auto add_selection = [](CLI::App* command, test_selection& selection) {
+    command->add_option("--task", selection.tasks, "Only the tests of this task id, e.g. A2T1 (repeatable)");
+    command->add_option("--test", selection.test_ids, "Only this test id (repeatable; grader list shows them)");
+  };
+  add_selection(grade, graded);
   grade->add_option("--format", format, "results.json for gradescope or prairielearn")
       ->check(CLI::IsMember({"gradescope", "prairielearn"}))
       ->capture_default_str();
@@ -81,6 +84,7 @@ int main(int argc, char** argv) {
   batch->add_option("--jobs", jobs, "Submissions graded at once")->check(CLI::Range(1, 64));
   batch->add_flag("--force", force, "Grade again the submissions that already have results");
   batch->add_option("--tests", test_dirs, "A further folder of test files (repeatable)");
+  add_selection(batch, graded);
 
   CLI::App* reference = app.add_subcommand("reference", "Build and cache the reference's expected outputs");
   reference->add_option("assignment", assignment)->required();
@@ -110,8 +114,7 @@ int main(int argc, char** argv) {
       "selftest", "Run the public tests on your own task files, as the grader runs them; exit 1 if one fails");
   selftest->add_option("assignment", self.assignment, "a0, a1, a2, ...")->required();
   selftest->add_option("submission", self.submission, "Default: the kit's assignments/<assignment>/ (your files)");
-  selftest->add_option("--task", self.selection.tasks, "Only the tests of this task id, e.g. A2T1 (repeatable)");
-  selftest->add_option("--test", self.selection.test_ids, "Only this test id (repeatable; grader list shows them)");
+  add_selection(selftest, self.selection);
   selftest->add_option("--out", self.out, "Where results.json and report.html go (default: <build>/selftest/<a>)");
   selftest->add_option("--tests", test_dirs, "A further folder of test files (repeatable)");
   selftest->add_option("--jobs", self.jobs, "Parallel compiles and runs")->check(CLI::Range(1, 64))->capture_default_str();
@@ -226,10 +229,8 @@ int main(int argc, char** argv) {
     }
     if (*grade) {
       if (!fs::exists(submission)) throw std::invalid_argument("no such submission: " + submission);
-      const test_filter selected = selection_filter(graded, kit.assignment(assignment),
-                                                    load_assignment_tests(kit, assignment, extra),
-                                                    [](const test_spec&) { return true; }, "test");
-      const grading_context context = prepare_grading(kit, assignment, extra, jobs, box, &std::cerr, selected);
+      const grading_context context =
+          prepare_grading(kit, assignment, extra, jobs, box, &std::cerr, selection_filter(graded, kit, assignment, extra));
       const fs::path out = out_dir;
       const std::unique_ptr<temp_dir> work = make_work_dir();
       const grading_result r = grade_into(context, submission, submission, out, work->path(), jobs,
@@ -238,7 +239,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*batch) {
-      batch_options options{assignment, folder, out_dir, jobs, force, extra};
+      batch_options options{assignment, folder, out_dir, jobs, force, extra, graded};
       return run_batch(kit, options, box, std::cout, std::cerr);
     }
     if (*reference) {

@@ -36,8 +36,7 @@ int run_selftest(const manifest& kit, const selftest_options& options, const san
   const fs::path out_dir = options.out.empty() ? kit.build_dir / "selftest" / options.assignment : options.out;
   const auto is_public = [](const test_spec& t) { return t.visibility == visibility::visible; };
   const test_filter selected =
-      selection_filter(options.selection, assignment, load_assignment_tests(kit, options.assignment, options.extra_test_dirs),
-                       is_public, "public test");
+      selection_filter(options.selection, kit, options.assignment, options.extra_test_dirs, is_public, "public test");
   const grading_context context =
       prepare_grading(kit, options.assignment, options.extra_test_dirs, options.jobs, box, &log, selected);
 

@@ -13,8 +13,12 @@ bool contains(const std::vector<std::string>& items, const std::string& item) {
 
 }  // namespace
 
-test_filter selection_filter(const test_selection& selection, const assignment_info& assignment,
-                             const std::vector<test_spec>& all, const test_filter& eligible, const std::string& kind) {
+test_filter selection_filter(const test_selection& selection, const manifest& kit, const std::string& name,
+                             const std::vector<std::filesystem::path>& extra_test_dirs, const test_filter& eligible_or_all,
+                             const std::string& kind) {
+  const test_filter eligible = eligible_or_all ? eligible_or_all : [](const test_spec&) { return true; };
+  const assignment_info& assignment = kit.assignment(name);
+  const std::vector<test_spec> all = load_assignment_tests(kit, name, extra_test_dirs);
   for (const std::string& id : selection.tasks) {
     if (std::none_of(assignment.tasks.begin(), assignment.tasks.end(), [&](const task_file& t) { return t.id == id; }))
       throw std::invalid_argument("--task " + id + ": not a task of " + assignment.name);

@@ -21,7 +21,7 @@ constexpr auto note = rst::scene_message::level::note;
 
 }  // namespace
 
-TEST_CASE("overlapping triangles without depth_test are a warning naming it; shared edges are no overlap",
+TEST_CASE("overlapping triangles without depth_test are a warning naming it, and shared edges are no overlap",
           "[effects]") {
   CHECK(count(hand_scene("{}"), warning, "does not call for depth_test") == 1);
   CHECK(count(hand_scene(R"({"visibility": "depth_test"})"), warning, "depth_test") == 0);

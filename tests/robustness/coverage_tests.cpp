@@ -88,7 +88,7 @@ TEST_CASE("a quad whose edges run through pixel centres: left and top edges in, 
 }
 
 TEST_CASE(
-    "a square split along a diagonal through centres covers each pixel once; the diagonal's pixels "
+    "a square split along a diagonal through centres covers each pixel once, and the diagonal's pixels "
     "belong to the triangle to its right",
     "[robustness][fill_rule]") {
   overdraw lower(10, 10), upper(10, 10);
@@ -211,7 +211,7 @@ TEST_CASE("triangles with zero area after snapping draw nothing", "[robustness][
   CHECK(o.total() == 0);
 }
 
-TEST_CASE("slivers that cover no sample draw nothing; one with a top edge on a row of centres covers that row",
+TEST_CASE("slivers that cover no sample draw nothing, and one with a top edge on a row of centres covers that row",
           "[robustness][sliver]") {
   overdraw o(64, 8);
   // Between the rows of centres y = 2.5 and 3.5.
@@ -358,7 +358,7 @@ TEST_CASE("narrow triangles (rows in 32 bits) give what testing every sample giv
   CHECK(differ == 0);
 }
 
-TEST_CASE("NaN and infinite vertices are rejected with an error naming the vertex; nothing is drawn",
+TEST_CASE("NaN and infinite vertices are rejected with an error naming the vertex, and nothing is drawn",
           "[robustness][input]") {
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   CHECK_THROWS_WITH(rst::exact_triangle({1, 1}, {nan, 2}, {3, 1}), Catch::Contains("vertex 1"));

@@ -114,10 +114,10 @@ fs::path hostile_submission(const fs::path& dir, const std::string& prologue, co
 
 enum class expect { a2t1_fails_at_run_time, a2t1_does_not_compile, full_marks };
 
-// The tests a hostile submission is graded on: two of A2T1's, one of each other task's and the
-// format test (grader grade --test), so that what A2T1's file does is seen to stay in A2T1's tests
-// without waiting for every A2T1 test to run out of time.
-const std::vector<std::string> hostile_tests = {"--test", "a2-format", "--test", "a2t1-ccw", "--test", "a2t1-cw",
+// Five of A2's tests (grader grade --test): two of A2T1's, one of each other task's and the format
+// test. A hostile submission is graded on them, so that what A2T1's file does is seen to stay in
+// A2T1's tests without waiting for every A2T1 test to run out of time, and so are the batches.
+const std::vector<std::string> five_a2_tests = {"--test", "a2-format", "--test", "a2t1-ccw", "--test", "a2t1-cw",
                                                 "--test", "a2t2-small", "--test", "a2t3-edges"};
 
 // Grades the hostile submission and checks: exit 0, the schema, A2T1's tests failed with
@@ -126,8 +126,8 @@ void check_hostile(const std::string& prologue, const std::string& initializer, 
                    const std::string& phrase, const std::vector<std::string>& env = {}) {
   grader::temp_dir dir("grading-test-");
   const fs::path submission = hostile_submission(dir.path(), prologue, initializer);
-  const graded g = grade("a2", submission, dir.path() / "out", env, hostile_tests);
-  CHECK(g.results["tests"].size() == hostile_tests.size() / 2);
+  const graded g = grade("a2", submission, dir.path() / "out", env, five_a2_tests);
+  CHECK(g.results["tests"].size() == five_a2_tests.size() / 2);
   double lost = 0;
   for (const json& t : g.results["tests"]) {
     const std::string name = t["name"];
@@ -170,7 +170,7 @@ TEST_CASE("grading: the reference's task files score full marks", "[grading][slo
   }
 }
 
-TEST_CASE("grading: the untouched stubs score nothing on any test and the grader does not fail", "[grading][slow]") {
+TEST_CASE("grading: the untouched stubs score nothing on any test and the grader does not fail", "[grading][slow][no_asan]") {
   for (const std::string a : {"a0", "a1", "a2", "a3"}) {
     INFO(a);
     grader::temp_dir dir("grading-test-");
@@ -233,8 +233,8 @@ TEST_CASE("selftest: the reference passes every public test, the stubs fail ever
   }
 }
 
-TEST_CASE("selftest: --task and --test select public tests; a hidden or unknown id is a usage error",
-          "[grading][selftest]") {
+TEST_CASE("selftest: --task and --test select public tests, and a hidden or unknown id is a usage error",
+          "[grading][slow][selftest]") {
   grader::temp_dir dir("selftest-test-");
   const grader::process_result one_task =
       run_grader({"selftest", "a2", "--task", "A2T1", "--out", (dir.path() / "t").string()});
@@ -573,9 +573,9 @@ TEST_CASE("hostile: a results.json written by the submission is ignored", "[grad
     if (!env.empty() && ::geteuid() != 0 && !landlock_works()) continue;  // the same user could write there
     INFO((env.empty() ? "bubblewrap" : "rlimits"));
     fs::remove_all(out);
-    const graded g = grade("a2", submission, out, env, hostile_tests);
+    const graded g = grade("a2", submission, out, env, five_a2_tests);
     CHECK(g.results["score"].get<double>() == Approx(max_score(g.results)));
-    CHECK(g.results["tests"].size() == hostile_tests.size() / 2);
+    CHECK(g.results["tests"].size() == five_a2_tests.size() / 2);
     CHECK(grader::read_file(out / "report.html").find("<!DOCTYPE html>") == 0);
   }
 }
@@ -732,8 +732,12 @@ TEST_CASE("batch: every submission graded, a gradebook, already graded ones skip
   grader::temp_dir dir("batch-test-");
   const fs::path folder = batch_folder(dir.path(), 2);
   const fs::path out = dir.path() / "results";
-  const grader::process_result first =
-      run_grader({"batch", "a2", folder.string(), "--out", out.string(), "--jobs", "2"});
+  const auto batch = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {"batch", "a2", folder.string(), "--out", out.string()});
+    args.insert(args.end(), five_a2_tests.begin(), five_a2_tests.end());
+    return run_grader(args);
+  };
+  const grader::process_result first = batch({"--jobs", "2"});
   INFO(first.out << first.err);
   REQUIRE(first.exit_code == 0);
   for (const std::string name : {"student0", "student1", "stubs", "corrupt"}) {
@@ -752,12 +756,11 @@ TEST_CASE("batch: every submission graded, a gradebook, already graded ones skip
   CHECK(first.out.find("4 of 4 graded") != std::string::npos);
 
   const auto stamp = fs::last_write_time(out / "student0" / "results.json");
-  const grader::process_result again = run_grader({"batch", "a2", folder.string(), "--out", out.string()});
+  const grader::process_result again = batch({});
   CHECK(again.exit_code == 0);
   CHECK(again.err.find("4 already graded") != std::string::npos);
   CHECK(fs::last_write_time(out / "student0" / "results.json") == stamp);
-  const grader::process_result forced =
-      run_grader({"batch", "a2", folder.string(), "--out", out.string(), "--force", "--jobs", "2"});
+  const grader::process_result forced = batch({"--force", "--jobs", "2"});
   CHECK(forced.exit_code == 0);
   CHECK(fs::last_write_time(out / "student0" / "results.json") != stamp);
   CHECK(leftovers(out) == 0);

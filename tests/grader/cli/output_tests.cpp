@@ -167,7 +167,7 @@ TEST_CASE("results.json for PrairieLearn: its fields, the same score as a fracti
   CHECK(l["tests"][1]["output"] == "");
 }
 
-TEST_CASE("results.json for PrairieLearn: bonus points never lift the score above 1; unreadable is not gradable",
+TEST_CASE("results.json for PrairieLearn: bonus points never lift the score above 1, and unreadable is not gradable",
           "[results][prairielearn]") {
   temp_dir dir("results-test-");
   grading_result r = sample_result(tiny_png(dir.path()));
