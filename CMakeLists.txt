@@ -27,6 +27,10 @@ if(KIT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# A program loads only the libraries it uses: OpenCV's highgui (and Qt with it) stays out of the
+# drivers and tests that never open a window. An ASan driver linked with all of OpenCV's took
+# 0.56 s to start (260 libraries), and the evaluation tests start one per test and mistake model.
+add_link_options(-Wl,--as-needed)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs highgui)
