@@ -37,7 +37,7 @@ begin() {
 # rasterizer and the benchmark's comparison).
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libopencv-dev catch2 libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+  libeigen3-dev libopencv-dev catch2 libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev zlib1g-dev
   xvfb xauth xdotool imagemagick x11-utils bubblewrap unzip zip
   libegl-mesa0 libgl1-mesa-dri libegl-dev libgles-dev
 )

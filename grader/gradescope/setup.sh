@@ -29,7 +29,7 @@ begin() {
 # own setup.sh lists these and what its tests use besides.
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libopencv-dev catch2 libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+  libeigen3-dev libopencv-dev catch2 libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev zlib1g-dev
   bubblewrap unzip
 )
 begin "checking the Debian packages"

@@ -1,6 +1,7 @@
-# Tests of the grader's evaluation side (label "grader"): the test-file loader, each metric on
-# hand-made outputs, the reference scoring full marks on every test file, the stubs scoring
-# nothing, and each bundled sample submission losing exactly the tests of its mistake, named.
+# Tests of the grader's evaluation side (label "grader"): the test-file loader, gzip files (the
+# student kit's expected outputs), each metric on hand-made outputs, the reference scoring full
+# marks on every test file, the stubs scoring nothing, and each bundled sample submission losing
+# exactly the tests of its mistake, named.
 #
 # Drivers for the samples and the stubs, one per set of tasks a test names (the tasks from the
 # sample, every other task file from reference/), as the grader links them:
@@ -49,6 +50,7 @@ foreach(assignment IN LISTS variant_assignments)
 endforeach()
 
 add_executable(grader_evaluation_tests
+  gzip_file_tests.cpp
   loader_tests.cpp
   metric_tests.cpp
   reference_tests.cpp
