@@ -126,14 +126,14 @@ evaluation evaluate(const test_spec& test, const std::filesystem::path& student_
       ev.message = "This test is scored from the build (evaluate_build), not from a driver's outputs.";
       return ev;
     }
-    const read_result expected = read_output(expected_out, test);
+    const read_result expected = read_output(expected_out, test, output_files::raw_or_gzip);
     if (!expected.output || expected.output->threw) {
       ev.message = "The grader could not use the reference's outputs for this test (" +
                    (expected.output ? "the reference threw: " + *expected.output->threw : expected.error) +
                    "). This is a fault of the grader, not of your code; please tell your instructor.";
       return ev;
     }
-    const read_result yours = read_output(student_out, test);
+    const read_result yours = read_output(student_out, test, output_files::raw);
     if (!yours.output) {
       ev.message = "Your program's output cannot be used: " + yours.error + ".";
       return ev;
@@ -179,8 +179,12 @@ evaluation evaluate(const test_spec& test, const std::filesystem::path& student_
         if (mistakes[i].input.is_null()) {
           model = output_model(mistakes[i], test, e);
         } else if (i < mistake_outs.size() && !mistake_outs[i].empty()) {
-          read_result r = read_output(mistake_outs[i], test);
+          read_result r = read_output(mistake_outs[i], test, output_files::raw_or_gzip);
           if (r.output && !r.output->threw) model = std::move(r.output);
+          // A shipped file that cannot be read (a corrupt .gz) would silently name no mistake.
+          if (!r.output)
+            message +=
+                "note: the grader cannot read its outputs for the mistake " + mistakes[i].id + ": " + r.error + "\n";
           from_reference = true;
         }
         if (!model || empty_output(*model)) continue;

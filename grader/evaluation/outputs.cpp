@@ -1,7 +1,10 @@
 #include "outputs.h"
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
+
+#include "gzip_file.h"
 
 namespace grader {
 
@@ -11,16 +14,40 @@ using nlohmann::json;
 
 constexpr std::uintmax_t kMaxJsonBytes = 64u << 20;
 
-bool read_floats(const std::filesystem::path& file, size_t count, std::vector<float>& out, std::string& error) {
+std::string size_error(const std::string& name, std::uintmax_t size, size_t count) {
+  return "the output file " + name + " has " + std::to_string(size) + " bytes; expected " +
+         std::to_string(count * sizeof(float)) + " (" + std::to_string(count) + " float32 values)";
+}
+
+// The expected outputs' compressed buffer, inflated to at most the bytes expected.
+bool read_gzip_floats(const std::filesystem::path& file, size_t count, std::vector<float>& out, std::string& error) {
+  const gzip_content content = read_gzip_file(file, count * sizeof(float));
+  if (!content.bytes) {
+    error = "the output file " + content.error;
+    return false;
+  }
+  if (content.bytes->size() != count * sizeof(float)) {
+    error = size_error(file.string() + " (inflated)", content.bytes->size(), count);
+    return false;
+  }
+  out.resize(count);
+  std::memcpy(out.data(), content.bytes->data(), content.bytes->size());
+  return true;
+}
+
+bool read_floats(const std::filesystem::path& file, size_t count, output_files files, std::vector<float>& out,
+                 std::string& error) {
   std::error_code ec;
+  if (files == output_files::raw_or_gzip && !std::filesystem::exists(file, ec) &&
+      std::filesystem::exists(gzip_name(file), ec))
+    return read_gzip_floats(gzip_name(file), count, out, error);
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
   if (ec) {
     error = "the output file " + file.filename().string() + " is missing";
     return false;
   }
   if (size != count * sizeof(float)) {
-    error = "the output file " + file.filename().string() + " has " + std::to_string(size) + " bytes; expected " +
-            std::to_string(count * sizeof(float)) + " (" + std::to_string(count) + " float32 values)";
+    error = size_error(file.filename().string(), size, count);
     return false;
   }
   out.resize(count);
@@ -40,7 +67,7 @@ size_t call_count(const json& input) {
   return 1;
 }
 
-read_result read_output(const std::filesystem::path& dir, const test_spec& test) {
+read_result read_output(const std::filesystem::path& dir, const test_spec& test, output_files files) {
   read_result r;
   try {
     const std::filesystem::path file = dir / "output.json";
@@ -107,9 +134,9 @@ read_result read_output(const std::filesystem::path& dir, const test_spec& test)
     img.width = width;
     img.height = height;
     const size_t pixels = size_t(width) * size_t(height);
-    if (!read_floats(dir / "color.f32", pixels * 3, img.color, r.error)) return r;
-    if (!read_floats(dir / "depth.f32", pixels, img.depth, r.error)) return r;
-    if (test.input.value("count_writes", false) && !read_floats(dir / "writes.f32", pixels, img.writes, r.error))
+    if (!read_floats(dir / "color.f32", pixels * 3, files, img.color, r.error)) return r;
+    if (!read_floats(dir / "depth.f32", pixels, files, img.depth, r.error)) return r;
+    if (test.input.value("count_writes", false) && !read_floats(dir / "writes.f32", pixels, files, img.writes, r.error))
       return r;
     for (size_t p = 0; p < pixels; ++p) {
       float* c = &img.color[p * 3];

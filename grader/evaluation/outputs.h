@@ -2,7 +2,8 @@
 
 // A driver's raw outputs (grader/drivers/driver_io.h), read defensively: whatever a student's
 // code left in its output folder is either a well-formed output of the expected shape or an error
-// message that says what is wrong with it. Never throws.
+// message that says what is wrong with it. Never throws. The expected outputs shipped with the
+// student kit are read the same way, their float buffers possibly gzip-compressed.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -42,8 +43,13 @@ struct read_result {
   std::string error;  // when output is empty: what is wrong, for a student to read
 };
 
+// Which files hold the outputs: a driver's run writes raw files only (whatever else student code
+// leaves in its folder is not read); the expected outputs shipped with the student kit may hold a
+// float buffer gzip-compressed instead, "color.f32.gz" in place of "color.f32" (gzip_file.h).
+enum class output_files { raw, raw_or_gzip };
+
 // The outputs in `dir` for `test` (its input says how many results or what image size to expect).
-read_result read_output(const std::filesystem::path& dir, const test_spec& test);
+read_result read_output(const std::filesystem::path& dir, const test_spec& test, output_files files);
 
 // The number of calls a "call" test makes.
 size_t call_count(const nlohmann::json& input);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "evaluation.h"
+#include "gzip_file.h"
 #include "metric.h"
 #include "mistakes.h"
 #include "support/outputs.h"
@@ -372,6 +373,45 @@ TEST_CASE("bad outputs fail the test with a message that says what is wrong, and
   const auto ref = grader::evaluate(calls, dir.path / "expected_calls", dir.path / "nowhere", {}, {}, {});
   CHECK(ref.fraction == 0);
   CHECK_THAT(ref.message, Contains("fault of the grader"));
+}
+
+TEST_CASE("the expected outputs' float buffers may be gzip files (the student kit's), a driver's may not",
+          "[grader][metric]") {
+  const json tris = {{{"v", {{1.2, 1.1, 0.5}, {7.3, 2.2, 0.5}, {3.4, 7.6, 0.5}}}, {"color", {255, 0, 0}}}};
+  const auto t = spec(screen_test(tris, 8, 8), "a2");
+  temp_dir dir("gzip_outputs");
+  const fs::path expected = dir.path / "expected", yours = dir.path / "yours", model = dir.path / "model";
+  const auto compress = [](const fs::path& file) {
+    grader::write_gzip_copy(file, grader::gzip_name(file));
+    fs::remove(file);
+  };
+  draw(tris_of(tris), 8, 8).write(expected);
+  draw(tris_of(tris), 8, 8).write(yours);
+  compress(expected / "color.f32");
+  compress(expected / "depth.f32");
+  CHECK(grader::evaluate(t, yours, expected, {}, {}, {}).fraction == 1);
+
+  // Whatever student code leaves in the driver's folder, color.f32.gz is not its color.f32.
+  compress(yours / "color.f32");
+  grader::evaluation ev = grader::evaluate(t, yours, expected, {}, {}, {});
+  CHECK(ev.fraction == 0);
+  CHECK_THAT(ev.message, Contains("color.f32 is missing"));
+
+  // A corrupt expected buffer is the grader's fault, and names the file; a mistake model's is noted.
+  image(8, 8).write(yours);
+  image(8, 8).write(model);
+  std::ofstream(grader::gzip_name(model / "depth.f32")) << "not gzip";
+  fs::remove(model / "depth.f32");
+  const grader::mistake_model mistake{"m", "a mistake", json{{"kind", "screen_triangles"}}};
+  ev = grader::evaluate(t, yours, expected, {mistake}, {model}, {});
+  CHECK(ev.fraction == 0);
+  CHECK_THAT(ev.message, Contains("note: the grader cannot read its outputs for the mistake m: the output file " +
+                                  (model / "depth.f32.gz").string() + " is not a valid gzip file"));
+  std::ofstream(expected / "depth.f32.gz") << "not gzip";
+  ev = grader::evaluate(t, yours, expected, {}, {}, {});
+  CHECK(ev.fraction == 0);
+  const std::string named = "the output file " + (expected / "depth.f32.gz").string() + " is not a valid gzip file";
+  CHECK_THAT(ev.message, Contains("fault of the grader") && Contains(named));
 }
 
 TEST_CASE("build tests are scored from the build", "[grader][metric]") {
