@@ -5,6 +5,7 @@
 
 #include "atomic_file.h"
 #include "driver_run.h"
+#include "evaluation/gzip_file.h"
 #include "grade.h"
 #include "reference_cache.h"
 #include "temp_dir.h"
@@ -55,11 +56,19 @@ void list_files(const fs::path& root, const std::vector<std::string>& names, con
 }
 
 // The reference's outputs `from` into grader/expected/<a>/<id>/<key>/; their hashes are public.
+// The float buffers (color.f32, ...) go gzip-compressed (the grader reads either, outputs.h):
+// raw they were 62.8 of the kit's 66.5 MB, mostly background, and compress some 550-fold.
+// output.json stays as it is.
 void ship_outputs(const fs::path& from, const fs::path& to, std::set<std::string>& shipped) {
   make_folder(to);
   for (const auto& entry : fs::directory_iterator(from)) {
     if (!entry.is_regular_file()) continue;
-    copy_into(entry.path(), to / entry.path().filename());
+    const fs::path target = to / entry.path().filename();
+    if (entry.path().extension() == ".f32") {
+      write_gzip_copy(entry.path(), gzip_name(target));
+    } else {
+      copy_into(entry.path(), target);
+    }
     shipped.insert(file_content_hash(entry.path()));
   }
 }

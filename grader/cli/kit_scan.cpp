@@ -6,6 +6,7 @@
 
 #include "atomic_file.h"
 #include "content_hash.h"
+#include "evaluation/gzip_file.h"
 
 namespace grader {
 namespace fs = std::filesystem;
@@ -107,6 +108,9 @@ void collect_bodies(const std::string& code, size_t begin, size_t end, std::vect
 
 bool is_binary(const std::string& content) { return content.find('\0') != std::string::npos; }
 
+// By its first bytes, whatever its name.
+bool is_gzip(const std::string& content) { return content.compare(0, 2, "\x1f\x8b") == 0; }
+
 // `needle` in `text` not as part of a longer name (letters, digits, '_' and '-' around it).
 bool has_token(const std::string& text, const std::string& needle) {
   const auto name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
@@ -153,15 +157,16 @@ void add_hidden_test(kit_secrets& secrets, const std::string& id, const fs::path
                      const std::vector<fs::path>& output_dirs) {
   secrets.hidden_ids.insert(id);
   secrets.hidden_file_names.insert(test_file.filename().string());
-  secrets.hidden_contents.emplace(file_content_hash(test_file), "the hidden test file " + test_file.filename().string());
+  const auto add = [&](const fs::path& file, const std::string& what) {
+    secrets.hidden_contents.emplace(file_content_hash(file), what);
+    secrets.largest_hidden = std::max(secrets.largest_hidden, fs::file_size(file));
+  };
+  add(test_file, "the hidden test file " + test_file.filename().string());
   std::error_code error;
   for (const fs::path& dir : output_dirs) {
     for (const auto& entry : fs::directory_iterator(dir, error)) {
-      if (entry.is_regular_file()) {
-        secrets.hidden_contents.emplace(file_content_hash(entry.path()), "the reference's " +
-                                                                             entry.path().filename().string() +
-                                                                             " for the hidden test " + id);
-      }
+      if (entry.is_regular_file())
+        add(entry.path(), "the reference's " + entry.path().filename().string() + " for the hidden test " + id);
     }
   }
 }
@@ -180,9 +185,18 @@ std::vector<kit_leak> scan_kit(const fs::path& kit_dir, const kit_secrets& secre
     const auto leak = [&](const std::string& what) { leaks.push_back({relative, what}); };
     if (secrets.hidden_file_names.count(file.filename().string()))
       leak("has the name of a hidden test file");
-    const auto hidden = secrets.hidden_contents.find(file_content_hash(file));
-    if (hidden != secrets.hidden_contents.end()) leak("is " + hidden->second);
     const std::string content = read_file(file);
+    const auto hidden = secrets.hidden_contents.find(content_hash().add(content).hex());
+    if (hidden != secrets.hidden_contents.end()) leak("is " + hidden->second);
+    if (is_gzip(content)) {
+      // What it inflates to, up to the largest hidden content (beyond, it is none of them).
+      const gzip_content inflated = read_gzip_file(file, secrets.largest_hidden);
+      const auto packed = inflated.bytes ? secrets.hidden_contents.find(content_hash().add(*inflated.bytes).hex())
+                                         : secrets.hidden_contents.end();
+      if (packed != secrets.hidden_contents.end()) leak("is " + packed->second + ", compressed");
+      if (!inflated.bytes && !inflated.over_bound)
+        leak("cannot be inflated, so the scan cannot look into it: " + inflated.error);
+    }
     if (is_binary(content)) continue;
     for (const std::string& id : secrets.hidden_ids) {
       if (has_token(content, id)) leak("names the hidden test " + id);

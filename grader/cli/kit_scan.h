@@ -2,8 +2,10 @@
 
 // What a student kit (grader export-kit) must not hold, and the scan that proves it holds none of
 // it: the reference's function bodies (those that differ from the stub's), the ids of the hidden
-// tests, the hidden test files, and the reference's outputs for the hidden tests.
+// tests, the hidden test files, and the reference's outputs for the hidden tests, raw or inside a
+// gzip file (the kit ships its large expected outputs compressed).
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -19,6 +21,7 @@ struct kit_secrets {
   std::set<std::string> hidden_ids;                    // the hidden tests' ids
   std::set<std::string> hidden_file_names;             // their file names
   std::map<std::string, std::string> hidden_contents;  // content hash -> what it is (test file, expected output)
+  std::uintmax_t largest_hidden = 0;                   // bytes: a gzip file is inflated up to this
 };
 
 struct kit_leak {
@@ -43,7 +46,8 @@ void add_hidden_test(kit_secrets& secrets, const std::string& id, const std::fil
 // Content hash of a file, as hidden_contents keys it.
 std::string file_content_hash(const std::filesystem::path& file);
 
-// Everything secret found under `kit_dir`, one entry per file and kind of secret.
+// Everything secret found under `kit_dir`, one entry per file and kind of secret. A gzip file (by
+// its first bytes) is checked by what it inflates to as well, and one that does not inflate is a leak.
 std::vector<kit_leak> scan_kit(const std::filesystem::path& kit_dir, const kit_secrets& secrets);
 
 }  // namespace grader

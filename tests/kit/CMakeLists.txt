@@ -13,7 +13,11 @@ target_link_libraries(kit_export_tests PRIVATE grader_cli grader_evaluation kit_
 target_compile_definitions(kit_export_tests PRIVATE GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json"
                                                     KIT_MODE_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}/kit-mode")
 add_dependencies(kit_export_tests kit_framework)
-catch_discover_tests(kit_export_tests TEST_PREFIX "kit/" PROPERTIES LABELS "grader" TIMEOUT 900)
+# Tagged [no_asan]: the compressed outputs' verdicts against the raw ones'. They do not depend on
+# the build (the other kit-mode test reads shipped files under the sanitizers too), and the 30
+# self-tests behind them are slow: 21 minutes in Release, at nice 19 on 2 cores that another test
+# run shared. 40 minutes allowed, as for the Gradescope package's test below.
+kit_discover_no_asan(kit_export_tests "kit/" 900 2400)
 
 # The Gradescope package run as Gradescope runs it, in a stand-in for /autograder
 # (gradescope_package.sh): setup.sh configures and builds the grader from the zip's sources, then

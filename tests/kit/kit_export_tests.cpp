@@ -1,13 +1,17 @@
-// grader export-kit: the exported kit holds the public tests and the reference's outputs for them,
-// builds nothing from reference/, points nowhere back into the repository, and the scan that proves
-// it holds nothing hidden finds each kind of leak once one is planted in a copy. The grader in kit
-// mode (the kit's manifest, here written by hand from this build's, so the framework archive is
-// reused): selftest fails on the stubs, passes on the reference's files, and refuses a public test
-// that has no shipped outputs. The kit's GitHub Actions workflow runs setup.sh and every
-// assignment's self-test.
+// grader export-kit: the exported kit holds the public tests and the reference's outputs for them
+// (their float buffers compressed: at most 5 MiB in all), builds nothing from reference/, points
+// nowhere back into the repository, and the scan that proves it holds nothing hidden finds each kind
+// of leak once one is planted in a copy, raw or compressed. The grader in kit mode (the kit's
+// manifest, here written by hand from this build's, so the framework archive is reused): selftest
+// fails on the stubs, passes on the reference's files, gives the stubs, the reference and the
+// samples the same verdicts with the compressed outputs as with the raw ones, fails a test whose
+// shipped file is corrupt naming the file, and refuses a public test that has no shipped outputs.
+// The kit's GitHub Actions workflow runs setup.sh and every assignment's self-test.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -15,6 +19,7 @@
 #include "driver_run.h"
 #include "export_kit.h"
 #include "grade.h"
+#include "gzip_file.h"
 #include "kit_scan.h"
 #include "manifest.h"
 #include "reference_cache.h"
@@ -57,6 +62,115 @@ bool names_leak(const std::vector<grader::kit_leak>& leaks, const std::string& f
   return false;
 }
 
+// The manifest the kit's own CMake would write for `kit_dir`, but with this build's compiled
+// framework, and `build_dir` (where the kit-mode grader keeps its cache) for its build folder.
+grader::manifest kit_mode_manifest(const fs::path& kit_dir, const fs::path& build_dir) {
+  const std::string root = repository().root.string();
+  nlohmann::json j = nlohmann::json::parse(grader::read_file(GRADER_MANIFEST));
+  j["root"] = kit_dir.string();
+  j["has_reference"] = false;
+  j["build_dir"] = build_dir.string();
+  for (auto& [name, a] : j["assignments"].items()) {
+    for (auto& dir : a["include_dirs"]) dir = kit_dir.string() + dir.get<std::string>().substr(root.size());
+  }
+  const fs::path manifest_file = build_dir / "manifest.json";
+  std::ofstream(manifest_file) << j.dump(2);
+  return grader::load_manifest(manifest_file);
+}
+
+// A kit exported afresh into <base>/kit, with the kit-mode manifest, and <base>/scratch emptied.
+// The same place each time, so the kit-mode grader's cache (keyed by the manifest) is reused.
+grader::manifest fresh_kit(const fs::path& base) {
+  fs::remove_all(base / "kit");
+  fs::remove_all(base / "scratch");
+  fs::create_directories(base / "scratch");
+  REQUIRE(grader::export_kit(repository(), base / "kit", 2, grader::sandbox::instance(), nullptr).leaks.empty());
+  grader::manifest kit = kit_mode_manifest(base / "kit", base);
+  REQUIRE_FALSE(kit.has_reference);
+  return kit;
+}
+
+// The public tests of `assignment` whose shipped outputs hold a compressed file; with `mistakes`,
+// those of them that ship a mistake model's outputs too (more than one run).
+std::vector<std::string> compressed_tests(const grader::manifest& kit, const std::string& assignment, bool mistakes) {
+  std::vector<std::string> ids;
+  for (const grader::test_spec& t : grader::load_assignment_tests(kit, assignment, {})) {
+    const fs::path shipped = kit.expected_dir(assignment) / t.id;
+    if (!fs::exists(shipped)) continue;
+    size_t runs = 0, compressed = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(shipped)) {
+      runs += entry.is_directory();
+      compressed += entry.path().extension() == ".gz";
+    }
+    if (compressed > 0 && (!mistakes || runs > 1)) ids.push_back(t.id);
+  }
+  return ids;
+}
+
+// A self-test's exit status and its verdict on each test: name -> status, score and tags (the
+// tasks and the recognised mistake), from its results.json.
+struct verdicts {
+  int status = -1;
+  std::map<std::string, std::string> tests;
+};
+
+verdicts selftest_verdicts(const grader::manifest& kit, const std::string& assignment,
+                           const std::vector<std::string>& test_ids, const fs::path& submission, const fs::path& out) {
+  grader::selftest_options options;
+  options.assignment = assignment;
+  options.test_ids = test_ids;
+  options.submission = submission;
+  options.out = out;
+  std::ostringstream printed, log;
+  verdicts v;
+  v.status = grader::run_selftest(kit, options, grader::sandbox::instance(), printed, log);
+  const nlohmann::json results = nlohmann::json::parse(grader::read_file(out / "results.json"));
+  for (const nlohmann::json& t : results.at("tests")) {
+    v.tests[t.at("name")] = t.at("status").get<std::string>() + " " + t.at("score").dump() + " " + t.at("tags").dump();
+  }
+  return v;
+}
+
+// Copies the task files of `assignment` from `from` into the kit's assignments/<assignment>/.
+void put_task_files(const grader::manifest& kit, const std::string& assignment, const fs::path& from) {
+  for (const grader::task_file& task : kit.assignment(assignment).tasks)
+    fs::copy_file(from / task.file, kit.root / "assignments" / assignment / task.file,
+                  fs::copy_options::overwrite_existing);
+}
+
+// The kit's expected outputs of `assignment` replaced by the reference's raw ones, as the kit
+// shipped them before they were compressed; each compressed file checked to inflate to them.
+// Returns how many files were compressed.
+size_t ship_raw_outputs(const fs::path& kit_dir, const std::string& assignment) {
+  const grader::grading_context context =
+      grader::prepare_grading(repository(), assignment, {}, 2, grader::sandbox::instance(), nullptr);
+  size_t compressed = 0;
+  for (const grader::prepared_test& t : context.tests) {
+    if (t.spec.visibility != grader::visibility::visible || t.build) continue;
+    std::vector<std::pair<fs::path, nlohmann::json>> runs = {{t.expected, t.spec.input}};
+    for (size_t m = 0; m < t.mistakes.size(); ++m) {
+      if (!t.mistake_outs[m].empty()) runs.emplace_back(t.mistake_outs[m], t.mistakes[m].input);
+    }
+    for (const auto& [from, input] : runs) {
+      const fs::path shipped = kit_dir / "grader" / "expected" / assignment / t.spec.id /
+                               grader::run_key(grader::driver_input(input, t.spec.id));
+      for (const auto& entry : fs::directory_iterator(from)) {
+        const fs::path raw = shipped / entry.path().filename(), packed = grader::gzip_name(raw);
+        INFO(packed.string());
+        if (fs::exists(packed)) {
+          const grader::gzip_content inflated = grader::read_gzip_file(packed, fs::file_size(entry.path()));
+          REQUIRE(inflated.bytes);
+          CHECK(*inflated.bytes == grader::read_file(entry.path()));
+          fs::remove(packed);
+          ++compressed;
+        }
+        fs::copy_file(entry.path(), raw, fs::copy_options::overwrite_existing);
+      }
+    }
+  }
+  return compressed;
+}
+
 }  // namespace
 
 TEST_CASE("function_bodies finds function bodies at namespace and class scope, not initialisers", "[kit]") {
@@ -77,6 +191,18 @@ TEST_CASE("an exported kit holds the public tests with their outputs and nothing
   for (const grader::kit_leak& leak : e.kit.leaks) UNSCOPED_INFO("leak: " << leak.file.string() << ": " << leak.what);
   CHECK(e.kit.leaks.empty());
   CHECK(e.kit.secrets.bodies.size() >= 10);
+
+  // Small enough to hand out: the expected outputs' float buffers are compressed, none is raw.
+  std::cout << "the exported kit: " << e.kit.files << " files, " << e.kit.bytes << " bytes ("
+            << double(e.kit.bytes) / (1 << 20) << " MiB)\n";
+  CHECK(e.kit.bytes <= 5u << 20);
+  size_t compressed = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(kit / "grader" / "expected")) {
+    INFO(entry.path().string());
+    CHECK(entry.path().extension() != ".f32");
+    compressed += entry.path().extension() == ".gz";
+  }
+  CHECK(compressed > 0);
   CHECK(!e.kit.secrets.hidden_ids.empty());
   for (const char* absent : {"reference", "tests", "grader/samples", "docs/grader.md", "run_tests.sh"})
     CHECK_FALSE(fs::exists(kit / absent));
@@ -163,8 +289,16 @@ TEST_CASE("the kit scan finds a planted reference body, hidden test id, hidden t
   REQUIRE(hidden != nullptr);
   fs::copy_file(hidden->spec.file, kit / "grader" / "tests" / "a2" / hidden->spec.file.filename());
   append(kit / "docs" / "students.md", "\nTry `grader selftest a2 --test " + hidden->spec.id + "`.\n");
-  fs::create_directories(kit / "grader" / "expected" / "a2" / "copied");
-  fs::copy_file(output, kit / "grader" / "expected" / "a2" / "copied" / "data.bin");
+  // ... raw, compressed as the kit ships outputs, compressed under any name, and a gzip file the scan
+  // cannot look into.
+  const fs::path copied = kit / "grader" / "expected" / "a2" / "copied";
+  fs::create_directories(copied);
+  fs::copy_file(output, copied / "data.bin");
+  grader::write_gzip_copy(output, copied / "color.f32.gz");
+  grader::write_gzip_copy(output, copied / "other.bin");
+  std::string corrupt = grader::read_file(copied / "color.f32.gz");
+  corrupt.resize(corrupt.size() / 2);
+  std::ofstream(copied / "truncated.gz", std::ios::binary) << corrupt;
 
   const std::vector<grader::kit_leak> leaks = grader::scan_kit(kit, e.kit.secrets);
   for (const grader::kit_leak& leak : leaks) UNSCOPED_INFO("leak: " << leak.file.string() << ": " << leak.what);
@@ -175,30 +309,19 @@ TEST_CASE("the kit scan finds a planted reference body, hidden test id, hidden t
   CHECK(names_leak(leaks, test_file, "names the hidden test " + hidden->spec.id));
   CHECK(names_leak(leaks, "docs/students.md", "names the hidden test " + hidden->spec.id));
   CHECK(names_leak(leaks, "grader/expected/a2/copied/data.bin", "for the hidden test " + hidden->spec.id));
+  for (const char* compressed : {"color.f32.gz", "other.bin"}) {
+    CHECK(names_leak(leaks, std::string("grader/expected/a2/copied/") + compressed,
+                     "for the hidden test " + hidden->spec.id + ", compressed"));
+  }
+  CHECK(names_leak(leaks, "grader/expected/a2/copied/truncated.gz",
+                   "cannot be inflated, so the scan cannot look into it"));
 }
 
-TEST_CASE("in kit mode selftest compares with the shipped outputs: the stubs fail, the reference passes", "[kit]") {
-  // Exported to the same place each time, so the kit-mode grader's cache (keyed by the manifest)
-  // is reused between runs.
+TEST_CASE("in kit mode selftest uses the shipped outputs: the stubs fail, the reference passes, a corrupt one is named",
+          "[kit]") {
   const fs::path base = KIT_MODE_BUILD_DIR;
-  const fs::path kit_dir = base / "kit";
-  fs::remove_all(kit_dir);
-  fs::remove_all(base / "scratch");
-  fs::create_directories(base / "scratch");
-  REQUIRE(grader::export_kit(repository(), kit_dir, 2, grader::sandbox::instance(), nullptr).leaks.empty());
-  const std::string root = repository().root.string();
-  // The manifest the kit's own CMake would write, but with this build's compiled framework.
-  nlohmann::json j = nlohmann::json::parse(grader::read_file(GRADER_MANIFEST));
-  j["root"] = kit_dir.string();
-  j["has_reference"] = false;
-  j["build_dir"] = KIT_MODE_BUILD_DIR;
-  for (auto& [name, a] : j["assignments"].items()) {
-    for (auto& dir : a["include_dirs"]) dir = kit_dir.string() + dir.get<std::string>().substr(root.size());
-  }
-  const fs::path manifest_file = base / "manifest.json";
-  std::ofstream(manifest_file) << j.dump(2);
-  const grader::manifest kit = grader::load_manifest(manifest_file);
-  REQUIRE_FALSE(kit.has_reference);
+  const grader::manifest kit = fresh_kit(base);
+  const fs::path kit_dir = kit.root;
 
   grader::selftest_options options;
   options.assignment = "a0";
@@ -215,6 +338,30 @@ TEST_CASE("in kit mode selftest compares with the shipped outputs: the stubs fai
   INFO(out2.str());
   CHECK(out2.str().find("public tests passed.") != std::string::npos);
 
+  // A corrupt shipped file fails its test with a message naming the file.
+  bool corrupted = false;
+  for (const auto& [name, a] : kit.assignments) {
+    for (const grader::test_spec& t : grader::load_assignment_tests(kit, name, {})) {
+      if (corrupted || grader::is_build_test(t)) continue;
+      const fs::path packed =
+          kit.expected_dir(name) / t.id / grader::run_key(grader::driver_input(t.input, t.id)) / "color.f32.gz";
+      if (!fs::exists(packed)) continue;
+      const std::string intact = grader::read_file(packed);
+      std::ofstream(packed, std::ios::binary | std::ios::trunc) << intact.substr(0, intact.size() / 2);
+      grader::selftest_options one;
+      one.assignment = name;
+      one.test_ids = {t.id};
+      one.out = base / "scratch" / "corrupt";
+      std::ostringstream printed;
+      CHECK(grader::run_selftest(kit, one, grader::sandbox::instance(), printed, log) == 1);
+      INFO(printed.str());
+      CHECK(printed.str().find("The grader could not use the reference's outputs for this test (the output file " +
+                               packed.string() + " is truncated") != std::string::npos);
+      corrupted = true;
+    }
+  }
+  CHECK(corrupted);
+
   // A public test changed after the export has no shipped outputs: the grader says so.
   const fs::path extra = base / "scratch" / "changed-tests";
   fs::create_directories(extra);
@@ -229,4 +376,60 @@ TEST_CASE("in kit mode selftest compares with the shipped outputs: the stubs fai
   } catch (const grader::grader_fault& fault) {
     CHECK(std::string(fault.what()).find("the kit holds no expected outputs") != std::string::npos);
   }
+}
+
+TEST_CASE("in kit mode the compressed outputs give the raw ones' verdicts on the stubs, the reference and the samples",
+          "[kit][no_asan]") {
+  // A kit and a kit-mode cache of its own, apart from the test above's (they may run at once).
+  const fs::path base = fs::path(KIT_MODE_BUILD_DIR) / "verdicts";
+  fs::create_directories(base);
+  const grader::manifest kit = fresh_kit(base);
+
+  // The public tests with compressed outputs on the stubs and on the reference (its files copied
+  // into the kit, as the self-test links the kit's own upstream files), and those that ship a
+  // mistake model's outputs on the samples, with the compressed outputs and then with the
+  // reference's raw ones in their place: the same exit status, and per test the same status, score
+  // and recognised mistake.
+  std::map<std::string, std::vector<std::string>> compressed, with_mistakes;
+  for (const auto& [name, a] : kit.assignments) {
+    std::vector<std::string> ids = compressed_tests(kit, name, false);
+    if (!ids.empty()) compressed[name] = ids;
+    with_mistakes[name] = compressed_tests(kit, name, true);
+  }
+  REQUIRE(!compressed.empty());
+  const auto run_all = [&](const std::string& outputs) {
+    std::map<std::string, verdicts> all;
+    const fs::path scratch = base / "scratch" / outputs;
+    const auto put_all = [&](const std::string& tree) {
+      for (const auto& [name, info] : kit.assignments) put_task_files(kit, name, repository().root / tree / name);
+    };
+    for (const auto& [a, ids] : compressed) all["stubs " + a] = selftest_verdicts(kit, a, ids, {}, scratch / a);
+    put_all("reference");
+    for (const auto& [a, ids] : compressed) {
+      all["reference " + a] = selftest_verdicts(kit, a, ids, {}, scratch / ("reference-" + a));
+      if (with_mistakes[a].empty()) continue;
+      for (const auto& sample : fs::directory_iterator(repository().root / "grader" / "samples" / a)) {
+        const std::string name = sample.path().filename().string();
+        all["sample " + a + " " + name] =
+            selftest_verdicts(kit, a, with_mistakes[a], sample.path(), scratch / (a + "-" + name));
+      }
+    }
+    put_all("assignments");
+    return all;
+  };
+  const std::map<std::string, verdicts> with_gzip = run_all("gzip");
+  size_t files = 0;
+  for (const auto& [a, ids] : compressed) files += ship_raw_outputs(kit.root, a);
+  CHECK(files > 0);
+  const std::map<std::string, verdicts> with_raw = run_all("raw");
+  size_t mistakes_named = 0;
+  for (const auto& [run, v] : with_gzip) {
+    INFO(run);
+    for (const auto& [test, verdict] : v.tests) mistakes_named += verdict.find("mistake:") != std::string::npos;
+    if (run.rfind("sample", 0) != 0) CHECK(v.status == (run.rfind("stubs", 0) == 0 ? 1 : 0));
+    CHECK(!v.tests.empty());
+    CHECK(v.status == with_raw.at(run).status);
+    CHECK(v.tests == with_raw.at(run).tests);
+  }
+  CHECK(mistakes_named > 0);
 }

@@ -38,17 +38,7 @@ add_dependencies(grader_grading_tests grader)
 # - the reference's full marks and the samples' scores through the whole grader: what they score
 #   does not depend on the build, and under ASan they took 13 of CI's minutes. The sanitizers
 #   still run the grader on the reference (selftest), the stubs, every hostile program and batch.
-catch_discover_tests(grader_grading_tests TEST_PREFIX "grader/cli/" TEST_SPEC "~[no_asan]"
-                     PROPERTIES LABELS "grader" TIMEOUT 900)
-catch_discover_tests(grader_grading_tests TEST_PREFIX "grader/cli/" TEST_SPEC "[no_asan]"
-                     TEST_LIST grader_no_asan_tests PROPERTIES LABELS "grader" TIMEOUT 900)
-# catch_discover_tests cannot pass a list of labels: no_asan is added once the tests are known.
-set(no_asan_labels "${CMAKE_CURRENT_BINARY_DIR}/grader_no_asan_labels.cmake")
-file(WRITE "${no_asan_labels}"
-     "foreach(test IN LISTS grader_no_asan_tests)\n"
-     "  set_tests_properties(\"\${test}\" PROPERTIES LABELS \"grader;no_asan\")\n"
-     "endforeach()\n")
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${no_asan_labels}")
+kit_discover_no_asan(grader_grading_tests "grader/cli/" 900 900)
 
 # The handouts' rubric tables are what grader/rubrics and grader/tests say today (and each
 # rubric row's points are the sum of its tests').
