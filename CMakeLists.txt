@@ -39,7 +39,13 @@ add_subdirectory(framework)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools)
   add_subdirectory(tools)
 endif()
-foreach(assignment a0 a1 a2 a3)
+# The assignments that are here, in the course's order (an upstream one first): all of them in
+# this repository and the student kit; in the Gradescope package, its own and those upstream of it.
+file(GLOB assignment_lists CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/assignments
+     ${CMAKE_CURRENT_SOURCE_DIR}/assignments/*/CMakeLists.txt)
+list(SORT assignment_lists COMPARE NATURAL)
+foreach(list_file IN LISTS assignment_lists)
+  get_filename_component(assignment ${list_file} DIRECTORY)
   add_subdirectory(assignments/${assignment})
 endforeach()
 # The grader builds in the student kit too (grader export-kit, no reference/): there it runs only

@@ -5,7 +5,8 @@
 # declarations: the stub in assignments/<a>/ and the solution in reference/<a>/. Each program is
 # built once per variant:
 #   <a>             from the student's files
-#   <a>_reference   from reference/ (instructor repository only)
+#   <a>_reference   from reference/<a>/, where it exists (the instructor's repository and the
+#                   Gradescope package; not the student kit)
 # Upstream assignments' task files come from the same variant, so A2's app draws with the
 # student's own A1 projection, and A2's reference with A1's reference.
 
@@ -58,6 +59,12 @@ endfunction()
 # (and without an upstream that does) the app links framework/fill_not_linked.cpp instead.
 function(kit_assignment name)
   cmake_parse_arguments(ARG "FILLS_TRIANGLES;SCENES" "APP" "TASKS;UPSTREAM" ${ARGN})
+  get_property(known GLOBAL PROPERTY KIT_ASSIGNMENTS)
+  foreach(up IN LISTS ARG_UPSTREAM)
+    if(NOT up IN_LIST known)
+      message(FATAL_ERROR "assignment ${name} builds on ${up}, which is not here (assignments/${up}/)")
+    endif()
+  endforeach()
   set_property(GLOBAL APPEND PROPERTY KIT_ASSIGNMENTS ${name})
   set_property(GLOBAL PROPERTY KIT_${name}_TASKS ${ARG_TASKS})
   set_property(GLOBAL PROPERTY KIT_${name}_UPSTREAM ${ARG_UPSTREAM})
@@ -72,7 +79,7 @@ function(kit_assignment name)
   kit_include_dirs(${name} include_dirs)
 
   set(variants student)
-  if(KIT_HAS_REFERENCE)
+  if(EXISTS "${KIT_ROOT}/reference/${name}")
     list(APPEND variants reference)
   endif()
   foreach(variant IN LISTS variants)

@@ -19,6 +19,19 @@ const char* const zip_tool = "/usr/bin/zip";
 // The scripts at the zip's top (Gradescope runs setup.sh and run_autograder from there).
 const char* const scripts[] = {"setup.sh", "run_autograder"};
 
+// Whether the package takes `file` (relative to the repository): of assignments/ and reference/,
+// only the folders of `assignments` (the build configures the assignments it finds).
+bool for_these(const std::string& file, const std::vector<std::string>& assignments) {
+  for (const char* tree : {"assignments/", "reference/"}) {
+    if (file.rfind(tree, 0) != 0) continue;
+    for (const std::string& a : assignments) {
+      if (file.rfind(tree + a + "/", 0) == 0) return true;
+    }
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 gradescope_package package_gradescope(const manifest& kit, const std::string& assignment, const fs::path& zip) {
@@ -37,11 +50,16 @@ gradescope_package package_gradescope(const manifest& kit, const std::string& as
     copy_into(from, to);
     ++files;
   };
-  for (const std::string& file : build_source_files(kit.root)) take(kit.root / file, sources / file);
-  // reference/ whole (the build configures every assignment's reference programs) and the scene
-  // files, which test files may name.
+  // The build's sources with the stubs and the reference of this assignment and of those upstream
+  // of it, and the scene files, which test files may name.
+  const std::vector<std::string> assignments = kit.with_upstream(assignment);
+  std::vector<std::string> wanted = build_source_files(kit.root);
   for (const char* tree : {"reference", "scenes"}) {
-    for (const std::string& file : tree_files(kit.root, tree)) take(kit.root / file, sources / file);
+    const std::vector<std::string> in_tree = tree_files(kit.root, tree);
+    wanted.insert(wanted.end(), in_tree.begin(), in_tree.end());
+  }
+  for (const std::string& file : wanted) {
+    if (for_these(file, assignments)) take(kit.root / file, sources / file);
   }
   // The assignment's tests, hidden ones included: exactly the files the grader loads.
   for (const test_spec& t : load_assignment_tests(kit, assignment, {})) {

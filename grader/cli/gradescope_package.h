@@ -11,7 +11,8 @@
 //                    when grading fails
 //   assignment       the assignment's name
 //   kit/             the sources the build needs (as the student kit's build: build_source_files),
-//                    all of reference/ (every assignment's programs are configured), the scene
+//                    of assignments/ and reference/ only the folders of the assignment and of those
+//                    upstream of it (the build configures the assignments it finds), the scene
 //                    files (scenes/, which test files may name) and the assignment's test files,
 //                    hidden ones included. No build trees, no samples.
 // The scripts are grader/gradescope/; both take $AUTOGRADER_ROOT (default /autograder) so they can

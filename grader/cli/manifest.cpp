@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <stdexcept>
 
 namespace grader {
@@ -19,17 +18,21 @@ const assignment_info& manifest::assignment(const std::string& name) const {
   throw std::invalid_argument("unknown assignment \"" + name + "\" (known: " + known + ")");
 }
 
-std::vector<std::pair<std::string, task_file>> manifest::linked_tasks(const std::string& name) const {
-  std::vector<std::pair<std::string, task_file>> result;
-  std::set<std::string> seen;
+std::vector<std::string> manifest::with_upstream(const std::string& name) const {
+  std::vector<std::string> result;
   const auto add = [&](const auto& self, const std::string& a) -> void {
-    const assignment_info& info = assignment(a);
-    for (const std::string& up : info.upstream) self(self, up);
-    for (const task_file& task : info.tasks) {
-      if (seen.insert(a + "/" + task.file).second) result.emplace_back(a, task);
-    }
+    for (const std::string& up : assignment(a).upstream) self(self, up);
+    if (std::find(result.begin(), result.end(), a) == result.end()) result.push_back(a);
   };
   add(add, name);
+  return result;
+}
+
+std::vector<std::pair<std::string, task_file>> manifest::linked_tasks(const std::string& name) const {
+  std::vector<std::pair<std::string, task_file>> result;
+  for (const std::string& a : with_upstream(name)) {
+    for (const task_file& task : assignment(a).tasks) result.emplace_back(a, task);
+  }
   return result;
 }
 

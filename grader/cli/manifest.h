@@ -43,6 +43,8 @@ struct manifest {
   std::map<std::string, assignment_info> assignments;
 
   const assignment_info& assignment(const std::string& name) const;  // throws naming the known ones
+  // The assignment and every one upstream of it, upstream first, each once.
+  std::vector<std::string> with_upstream(const std::string& name) const;
   // Every task file that an assignment's programs link, upstream first (as kit_task_sources).
   std::vector<std::pair<std::string, task_file>> linked_tasks(const std::string& name) const;
   std::filesystem::path stub(const std::string& assignment, const std::string& file) const;

@@ -17,8 +17,10 @@
 # reference/. Task id A<n>T<k> is the k-th file of the assignment's TASKS list (kit_assignment).
 
 set(GRADER_VARIANT_DIR ${CMAKE_BINARY_DIR}/grader/variants CACHE INTERNAL "")
+# The assignments the build has (the Gradescope package has one and those upstream of it).
+get_property(GRADER_ASSIGNMENTS GLOBAL PROPERTY KIT_ASSIGNMENTS)
 
-foreach(assignment a0 a1 a2 a3)
+foreach(assignment IN LISTS GRADER_ASSIGNMENTS)
   kit_include_dirs(${assignment} include_dirs)
   add_library(${assignment}_driver_objects OBJECT ${assignment}_driver.cpp)
   target_include_directories(${assignment}_driver_objects PUBLIC ${include_dirs} ${CMAKE_CURRENT_SOURCE_DIR})
@@ -79,7 +81,7 @@ function(grader_driver_variant target assignment folder)
   foreach(source IN LISTS sources)
     # An upstream file is compiled with its own assignment's include folders (a subset).
     set(owner ${assignment})
-    foreach(a a0 a1 a2 a3)
+    foreach(a IN LISTS GRADER_ASSIGNMENTS)
       if(source MATCHES "/${a}/[^/]+$")
         set(owner ${a})
       endif()
@@ -92,7 +94,7 @@ function(grader_driver_variant target assignment folder)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${GRADER_VARIANT_DIR})
 endfunction()
 
-foreach(assignment a0 a1 a2 a3)
+foreach(assignment IN LISTS GRADER_ASSIGNMENTS)
   string(TOUPPER ${assignment} prefix)
   get_property(files GLOBAL PROPERTY KIT_${assignment}_TASKS)
   list(LENGTH files n)

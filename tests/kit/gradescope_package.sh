@@ -3,8 +3,9 @@
 # (issue 8: "grades the bundled samples with the same scores as grader grade"):
 #   tests/kit/gradescope_package.sh [<build dir> [<assignment>]]   (default: build, a1)
 #   1. <build>/bin/grader package gradescope <a> writes the zip; it holds the scripts, the sources,
-#      reference/ and the assignment's tests, hidden ones included, and no samples, repository
-#      tests, docs, build trees or other assignments' tests;
+#      the assignment's tests, hidden ones included, and of assignments/ and reference/ the folders
+#      of the assignment and of those upstream of it only; no samples, repository tests, docs,
+#      build trees or other assignments' tests;
 #   2. the zip is unpacked into <root>/source and its setup.sh runs with AUTOGRADER_ROOT=<root>
 #      (the packages are installed already: no network);
 #   3. as root: the sources, the reference's driver and outputs and the results folder are closed to
@@ -55,6 +56,17 @@ if grep -qE "$unwanted" <<<"$listing"; then fail "the zip holds what it must not
 if grep -E '^kit/grader/tests/[^/]+/' <<<"$listing" | grep -qv "^kit/grader/tests/$assignment/"; then
   fail "the zip holds other assignments' tests"
 fi
+# with_upstream <a>: <a> and the assignments it builds on (UPSTREAM in its CMakeLists.txt), transitively.
+with_upstream() {
+  echo "$1"
+  local up
+  for up in $(sed -n 's/^ *UPSTREAM //p' "$repo/assignments/$1/CMakeLists.txt"); do with_upstream "$up"; done
+}
+wanted_assignments=$(with_upstream "$assignment" | sort -u | tr '\n' ' ')
+for tree in assignments reference; do
+  in_zip=$(grep -oE "^kit/$tree/[^/]+/" <<<"$listing" | cut -d/ -f3 | sort -u | tr '\n' ' ')
+  [[ $in_zip == "$wanted_assignments" ]] || fail "the zip's $tree/ holds ${in_zip:-nothing}, not $wanted_assignments"
+done
 for script in setup.sh run_autograder; do
   zipinfo "$work/autograder.zip" "$script" | grep -q '^-rwx' || fail "$script is not executable in the zip"
 done

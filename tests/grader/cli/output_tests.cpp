@@ -335,6 +335,7 @@ TEST_CASE("the manifest names every assignment's task files and ids from the stu
   const auto linked = m.linked_tasks("a2");
   REQUIRE(linked.size() == 7);
   CHECK(linked.front().first == "a1");  // upstream first, as kit_task_sources
+  CHECK(m.with_upstream("a3") == std::vector<std::string>{"a1", "a2", "a3"});  // what a3's Gradescope zip holds
   CHECK(fs::exists(m.framework_archive.parent_path()));
   CHECK_THROWS_AS(m.assignment("a9"), std::invalid_argument);
 }
