@@ -11,7 +11,7 @@ set -euo pipefail
 # libraries the kit is built on, bubblewrap for the grader's sandbox and unzip for .zip submissions.
 build=(
   build-essential cmake ninja-build ccache pkg-config
-  libeigen3-dev libopencv-dev catch2 libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+  libeigen3-dev libopencv-dev catch2 libfmt-dev nlohmann-json3-dev libcli11-dev libtinyobjloader-dev zlib1g-dev
   bubblewrap unzip
 )
 # A real window under Xvfb driven by xdotool, screenshots and image comparison with ImageMagick,

@@ -12,7 +12,9 @@
 #   <a>_driver_reference  the driver with every task from reference/: it makes the expected outputs.
 # A submission's drivers are linked by the grader itself (grader/cli/compile.h), not here.
 
-foreach(assignment a0 a1 a2 a3)
+# The assignments the build has (the Gradescope package has one and those upstream of it).
+get_property(GRADER_ASSIGNMENTS GLOBAL PROPERTY KIT_ASSIGNMENTS)
+foreach(assignment IN LISTS GRADER_ASSIGNMENTS)
   kit_include_dirs(${assignment} include_dirs)
   add_library(${assignment}_driver_objects OBJECT ${assignment}_driver.cpp)
   target_include_directories(${assignment}_driver_objects PUBLIC ${include_dirs} ${CMAKE_CURRENT_SOURCE_DIR})

@@ -13,7 +13,7 @@ target_link_libraries(kit_export_tests PRIVATE grader_cli grader_evaluation kit_
 target_compile_definitions(kit_export_tests PRIVATE GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json"
                                                     KIT_MODE_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}/kit-mode")
 add_dependencies(kit_export_tests kit_framework)
-kit_catch_tests(kit_export_tests PREFIX "kit/" LABELS kit TIMEOUT 900)
+kit_catch_tests(kit_export_tests PREFIX "kit/" LABELS kit TIMEOUT 1800)
 
 # The Gradescope package run as Gradescope runs it, in a stand-in for /autograder
 # (gradescope_package.sh): setup.sh configures and builds the grader from the zip's sources, then

@@ -1,10 +1,12 @@
-# Tests of the grader's evaluation side (label "grader"): the test-file loader, each metric on
+# Tests of the grader's evaluation side (label "grader"): the test-file loader, gzip files (the
+# student kit's expected outputs), each metric on
 # hand-made outputs, the reference scoring full marks on every test file with its mistake models
 # running, and the sample folders' shape. What the stubs and each sample score, through the whole
 # grader, is tests/grader/cli/grading_tests.cpp.
 find_package(nlohmann_json 3 REQUIRED)  # imported targets are per directory
 
 add_executable(grader_evaluation_tests
+  gzip_file_tests.cpp
   loader_tests.cpp
   metric_tests.cpp
   reference_tests.cpp
