@@ -54,9 +54,13 @@ int processes_with(const std::string& token) {
   int count = 0;
   std::error_code error;
   for (const auto& entry : fs::directory_iterator("/proc", error)) {
-    std::ifstream in(entry.path() / "cmdline", std::ios::binary);
-    std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (cmdline.find(token) != std::string::npos) ++count;
+    // A process that ends while its cmdline is read makes the read fail (ESRCH): it is gone.
+    try {
+      std::ifstream in(entry.path() / "cmdline", std::ios::binary);
+      std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (cmdline.find(token) != std::string::npos) ++count;
+    } catch (const std::ios_base::failure&) {
+    }
   }
   return count;
 }
