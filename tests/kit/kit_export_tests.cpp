@@ -118,7 +118,7 @@ verdicts selftest_verdicts(const grader::manifest& kit, const std::string& assig
                            const std::vector<std::string>& test_ids, const fs::path& submission, const fs::path& out) {
   grader::selftest_options options;
   options.assignment = assignment;
-  options.test_ids = test_ids;
+  options.selection.test_ids = test_ids;
   options.submission = submission;
   options.out = out;
   std::ostringstream printed, log;
@@ -350,7 +350,7 @@ TEST_CASE("in kit mode selftest uses the shipped outputs: the stubs fail, the re
       std::ofstream(packed, std::ios::binary | std::ios::trunc) << intact.substr(0, intact.size() / 2);
       grader::selftest_options one;
       one.assignment = name;
-      one.test_ids = {t.id};
+      one.selection.test_ids = {t.id};
       one.out = base / "scratch" / "corrupt";
       std::ostringstream printed;
       CHECK(grader::run_selftest(kit, one, grader::sandbox::instance(), printed, log) == 1);
