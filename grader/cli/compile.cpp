@@ -63,12 +63,29 @@ std::vector<std::string> dependencies(const std::string& text) {
 }
 
 std::vector<std::string> include_flags(const kit_headers& headers, const std::string& kit_visible,
-                                       const std::vector<std::string>& system_includes) {
+                                       const std::string& pch = "") {
   std::vector<std::string> flags;
   for (const std::string& sub : headers.include_subdirs) flags.push_back("-I" + kit_visible + "/" + sub);
-  for (const std::string& dir : system_includes) flags.insert(flags.end(), {"-isystem", dir});
-  if (!headers.pch.empty()) flags.insert(flags.end(), {"-include", kit_visible + "/" + headers.pch, "-Winvalid-pch"});
+  if (!pch.empty()) flags.insert(flags.end(), {"-include", kit_visible + "/" + pch, "-Winvalid-pch"});
   return flags;
+}
+
+// A trusted compiler run: status 0 means it worked.
+build_step run_trusted(const toolchain& tools, const std::vector<std::string>& args, std::string* out = nullptr) {
+  process_spec spec;
+  spec.argv = {tools.compiler};
+  spec.argv.insert(spec.argv.end(), tools.flags.begin(), tools.flags.end());
+  spec.argv.insert(spec.argv.end(), args.begin(), args.end());
+  spec.env = {"PATH=/usr/bin:/bin", "LC_ALL=C"};
+  spec.limits = compiler_limits(true);
+  spec.limits.capture_bytes = 1 << 20;
+  const process_result r = run_process(spec);
+  build_step step;
+  step.wall_s = r.wall_s;
+  step.ok = r.started && r.exited && r.exit_code == 0;
+  step.log = trim_log(r.started ? r.err + (out ? "" : r.out) : r.start_error, 80, 12000);
+  if (out) *out = r.out;
+  return step;
 }
 
 }  // namespace
@@ -104,7 +121,8 @@ build_step compile_student(const toolchain& tools, const kit_headers& headers, c
   sandbox_request request;
   request.argv = {tools.compiler};
   request.argv.insert(request.argv.end(), tools.flags.begin(), tools.flags.end());
-  const std::vector<std::string> includes = include_flags(headers, box.visible(kit), {});
+  const std::vector<std::string> includes =
+      include_flags(headers, box.visible(kit), pch_for(headers.pchs, staging / file));
   request.argv.insert(request.argv.end(), includes.begin(), includes.end());
   request.argv.insert(request.argv.end(), {"-MD", "-MF", deps, "-c", box.visible(src) + "/" + file, "-o", object});
   request.mounts = {src, kit, obj};
@@ -149,36 +167,30 @@ build_step compile_student(const toolchain& tools, const kit_headers& headers, c
 
 build_step compile_trusted(const toolchain& tools, const kit_headers& headers, const fs::path& source,
                            const std::vector<fs::path>& extra_includes, const fs::path& object) {
-  process_spec spec;
-  spec.argv = {tools.compiler};
-  spec.argv.insert(spec.argv.end(), tools.flags.begin(), tools.flags.end());
-  for (const fs::path& dir : extra_includes) spec.argv.push_back("-I" + dir.string());
-  const std::vector<std::string> includes = include_flags(headers, headers.dir.string(), {});
-  spec.argv.insert(spec.argv.end(), includes.begin(), includes.end());
-  spec.argv.insert(spec.argv.end(), {"-c", source.string(), "-o", object.string()});
-  spec.env = {"PATH=/usr/bin:/bin", "LC_ALL=C"};
-  spec.limits = compiler_limits(true);
-  const process_result r = run_process(spec);
-  build_step step;
-  step.wall_s = r.wall_s;
-  step.ok = r.started && r.exited && r.exit_code == 0;
-  step.log = trim_log(r.started ? r.err + r.out : r.start_error, 80, 12000);
-  return step;
+  std::vector<std::string> args;
+  for (const fs::path& dir : extra_includes) args.push_back("-I" + dir.string());
+  const std::vector<std::string> includes =
+      include_flags(headers, headers.dir.string(), pch_for(headers.pchs, source));
+  args.insert(args.end(), includes.begin(), includes.end());
+  args.insert(args.end(), {"-c", source.string(), "-o", object.string()});
+  return run_trusted(tools, args);
 }
 
-build_step compile_pch(const toolchain& tools, const fs::path& header) {
-  process_spec spec;
-  spec.argv = {tools.compiler};
-  spec.argv.insert(spec.argv.end(), tools.flags.begin(), tools.flags.end());
-  spec.argv.insert(spec.argv.end(), {"-x", "c++-header", header.string(), "-o", header.string() + ".gch"});
-  spec.env = {"PATH=/usr/bin:/bin", "LC_ALL=C"};
-  spec.limits = compiler_limits(true);
-  const process_result r = run_process(spec);
-  build_step step;
-  step.wall_s = r.wall_s;
-  step.ok = r.started && r.exited && r.exit_code == 0;
-  step.log = trim_log(r.started ? r.err + r.out : r.start_error);
-  return step;
+build_step compile_pch(const toolchain& tools, const kit_headers& headers, const fs::path& header) {
+  std::vector<std::string> args = include_flags(headers, headers.dir.string());
+  args.insert(args.end(), {"-x", "c++-header", header.string(), "-o", header.string() + ".gch"});
+  return run_trusted(tools, args);
+}
+
+std::set<std::string> headers_read(const toolchain& tools, const kit_headers& headers, const fs::path& source) {
+  std::vector<std::string> args = include_flags(headers, headers.dir.string());
+  args.insert(args.end(), {"-M", source.string()});
+  std::string listing;
+  if (!run_trusted(tools, args, &listing).ok) return {};
+  const std::vector<std::string> files = dependencies(listing);
+  std::set<std::string> read(files.begin(), files.end());
+  read.erase(source.string());
+  return read;
 }
 
 build_step link_program(const toolchain& tools, const std::vector<fs::path>& objects, const fs::path& output,

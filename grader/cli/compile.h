@@ -7,10 +7,12 @@
 // compiled directly.
 
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "manifest.h"
+#include "precompiled_header.h"
 #include "sandbox.h"
 
 namespace grader {
@@ -26,11 +28,11 @@ struct toolchain {
 toolchain make_toolchain(const manifest& kit);
 
 // The headers a task file may include, copied into the reference cache: kit/<a>/*.h for the
-// assignment and its upstream ones, kit/framework/*.h, and a precompiled header kit/pch/.
+// assignment and its upstream ones, kit/framework/*.h, and the precompiled headers kit/pch/.
 struct kit_headers {
   std::filesystem::path dir;
   std::vector<std::string> include_subdirs;  // in search order: "a2", "a1", "framework"
-  std::string pch;                           // "pch/kit_pch.h", or empty when none was built
+  std::vector<precompiled_header> pchs;      // the common one first; none when it could not be built
 };
 
 struct build_step {
@@ -50,7 +52,11 @@ build_step compile_trusted(const toolchain& tools, const kit_headers& headers, c
                            const std::filesystem::path& object);
 
 // The precompiled header of kit_headers (trusted).
-build_step compile_pch(const toolchain& tools, const std::filesystem::path& header);
+build_step compile_pch(const toolchain& tools, const kit_headers& headers, const std::filesystem::path& header);
+
+// Every header `source` reads, as the compiler lists them (trusted; empty when it fails).
+std::set<std::string> headers_read(const toolchain& tools, const kit_headers& headers,
+                                   const std::filesystem::path& source);
 
 // objects + the framework archive + its libraries -> output, in the sandbox.
 build_step link_program(const toolchain& tools, const std::vector<std::filesystem::path>& objects,

@@ -15,6 +15,7 @@
 #include "content_hash.h"
 #include "driver_run.h"
 #include "job_pool.h"
+#include "precompiled_header.h"
 #include "symbols.h"
 #include "temp_dir.h"
 
@@ -24,13 +25,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bump when the layout or the way things are built changes: old entries are then ignored.
-constexpr const char* cache_format = "grader reference cache 2";
-
-// Headers every task file includes, precompiled once: Eigen dominates the compile time.
-constexpr const char* pch_content =
-    "// Precompiled for the grader's compiles of task files (grader/cli/reference_cache.cpp).\n"
-    "#include <Eigen/Dense>\n#include <algorithm>\n#include <array>\n#include <cmath>\n#include <functional>\n"
-    "#include <map>\n#include <string>\n#include <tuple>\n#include <vector>\n";
+constexpr const char* cache_format = "grader reference cache 3";
 
 std::vector<std::string> header_sources(const manifest& kit, const std::string& assignment) {
   std::vector<std::string> subdirs;
@@ -74,10 +69,12 @@ nlohmann::json describe(const reference_build& b) {
   for (const fs::path& object : b.common_objects) common.push_back(object.string());
   nlohmann::json stubs = nlohmann::json::object();
   for (const auto& [file, object] : b.stub_objects) stubs[file] = object.string();
+  nlohmann::json pchs = nlohmann::json::array();
+  for (const precompiled_header& p : b.headers.pchs) pchs.push_back({{"header", p.header}, {"includes", p.includes}});
   return {{"format", cache_format}, {"assignment", b.assignment},  {"hash", b.hash},
           {"tasks", tasks},         {"symbols", b.task_symbols},   {"stubs", stubs},
           {"common", common},       {"driver", b.driver.string()}, {"include_subdirs", b.headers.include_subdirs},
-          {"pch", b.headers.pch}};
+          {"pchs", pchs}};
 }
 
 // Paths recorded relative to the entry, so the folder can be renamed into place.
@@ -93,7 +90,8 @@ reference_build load(const fs::path& dir, const nlohmann::json& j, bool sanitize
   b.driver = dir / j.at("driver").get<std::string>();
   b.headers.dir = dir / "kit";
   b.headers.include_subdirs = j.at("include_subdirs").get<std::vector<std::string>>();
-  b.headers.pch = j.at("pch");
+  for (const auto& p : j.at("pchs"))
+    b.headers.pchs.push_back({p.at("header"), p.at("includes").get<std::vector<std::string>>()});
   b.sanitize = sanitize;
   return b;
 }
@@ -125,6 +123,61 @@ void remove_abandoned_runs(const fs::path& runs) {
   }
 }
 
+// kit/pch/: the common precompiled header, and a larger one for each set of kit headers that a
+// stub of the assignment includes, when they read more than the common one and themselves (A2's
+// rasterizers' a2.h, barycentric.h and rasterizer.h bring in the framework and OpenCV's core;
+// inside_triangle.cpp's a2.h alone adds declarations only, not worth 100 MB and 8 s).
+std::vector<precompiled_header> build_pchs(const kit_headers& headers, const manifest& kit, const std::string& a,
+                                           const toolchain& tools, int jobs, std::ostream* log) {
+  const fs::path dir = headers.dir / "pch";
+  make_folder(dir);
+  const auto kit_header = [&](const std::string& name) -> fs::path {
+    for (const std::string& sub : headers.include_subdirs) {
+      if (fs::exists(headers.dir / sub / name)) return headers.dir / sub / name;
+    }
+    return {};
+  };
+  std::vector<precompiled_header> pchs = {{"pch/kit_pch.h", {}}};
+  std::set<std::vector<std::string>> seen;
+  for (const task_file& task : kit.assignment(a).tasks) {
+    std::vector<std::string> includes;
+    for (const std::string& name : quoted_includes(kit.stub(a, task.file))) {
+      if (!kit_header(name).empty()) includes.push_back(name);
+    }
+    if (includes.empty() || !seen.insert(includes).second) continue;
+    pchs.push_back({"pch/kit_pch_" + std::to_string(pchs.size()) + ".h", includes});
+  }
+  for (const precompiled_header& p : pchs) write_file_atomic(headers.dir / p.header, pch_text(p.includes));
+  const kit_headers plain{headers.dir, headers.include_subdirs, {}};
+  const std::set<std::string> common = headers_read(tools, plain, headers.dir / pchs[0].header);
+  std::vector<bool> worth(pchs.size(), true);
+  parallel_for(pchs.size() - 1, jobs, [&](size_t k) {
+    const precompiled_header& p = pchs[k + 1];
+    std::set<std::string> more = headers_read(tools, plain, headers.dir / p.header);
+    for (const std::string& file : common) more.erase(file);
+    for (const std::string& name : p.includes) more.erase(kit_header(name).string());
+    worth[k + 1] = !more.empty();
+  });
+  std::vector<precompiled_header> built;
+  std::vector<build_step> steps(pchs.size());
+  parallel_for(pchs.size(), jobs, [&](size_t k) {
+    if (worth[k]) steps[k] = compile_pch(tools, plain, headers.dir / pchs[k].header);
+  });
+  for (size_t k = 0; k < pchs.size(); ++k) {
+    if (!worth[k]) {
+      fs::remove(headers.dir / pchs[k].header);
+      continue;
+    }
+    if (steps[k].ok) {
+      built.push_back(pchs[k]);
+    } else if (log) {
+      *log << "grader: no precompiled header " << pchs[k].header << " (compiles will be slower):\n" << steps[k].log;
+    }
+    if (k == 0 && !steps[k].ok) return {};  // the larger ones hold the common one
+  }
+  return built;
+}
+
 void build_into(const fs::path& dir, reference_build& b, const manifest& kit, const toolchain& tools, int jobs,
                 const sandbox& box, std::ostream* log) {
   const std::string& a = b.assignment;
@@ -139,16 +192,9 @@ void build_into(const fs::path& dir, reference_build& b, const manifest& kit, co
       }
     }
   }
-  make_folder(b.headers.dir / "pch");
-  write_file_atomic(b.headers.dir / "pch" / "kit_pch.h", pch_content);
   if (log)
     *log << "grader: building the reference of " << a << " (once; cached in " << dir.parent_path().string() << ")\n";
-  const build_step pch = compile_pch(tools, b.headers.dir / "pch" / "kit_pch.h");
-  if (pch.ok) {
-    b.headers.pch = "pch/kit_pch.h";
-  } else if (log) {
-    *log << "grader: no precompiled header (compiles will be slower):\n" << pch.log;
-  }
+  b.headers.pchs = build_pchs(b.headers, kit, a, tools, jobs, log);
 
   // The sources to compile, trusted: every linked task file's reference, the driver, fill_not_linked.
   struct job {
