@@ -21,6 +21,7 @@ add_library(grader_cli STATIC
   kit_scan.cpp
   landlock.cpp
   manifest.cpp
+  output_folder.cpp
   precompiled_header.cpp
   prairielearn_results.cpp
   process.cpp

@@ -1,9 +1,9 @@
 #include "driver_run.h"
 
 #include <algorithm>
-#include <vector>
 
 #include "atomic_file.h"
+#include "output_folder.h"
 #include "temp_dir.h"
 
 namespace grader {
@@ -19,6 +19,13 @@ process_limits run_limits(const driver_limits& limits) {
   l.capture_bytes = 64 * 1024;
   l.output_kill_bytes = 16ull << 20;
   return l;
+}
+
+std::vector<std::string> run_env(const driver_limits& limits) {
+  // The sanitizers reserve terabytes of address space, so RLIMIT_AS cannot bound them: their own
+  // RSS limit does (an unbounded allocation aborts at 2 GiB).
+  if (limits.sanitize) return {"ASAN_OPTIONS=hard_rss_limit_mb=2048:detect_leaks=0"};
+  return {};
 }
 
 nlohmann::json driver_input(const nlohmann::json& input, const std::string& id) {
@@ -41,35 +48,11 @@ driver_run run_driver(const fs::path& driver, const nlohmann::json& input, const
   request.mounts = {binary, input_file, out_dir};
   request.cwd = out_dir.inside;
   request.limits = run_limits(limits);
-  // The sanitizers reserve terabytes of address space, so RLIMIT_AS cannot bound them: their own
-  // RSS limit does (an unbounded allocation aborts at 2 GiB).
-  if (limits.sanitize) request.env = {"ASAN_OPTIONS=hard_rss_limit_mb=2048:detect_leaks=0"};
+  request.env = run_env(limits);
   driver_run run;
   run.outcome = box.run(request);
 
-  // Only regular files stay: links, pipes, sockets and devices are removed without being opened.
-  std::vector<fs::path> removed;
-  std::error_code error;
-  std::uintmax_t total = 0;
-  for (auto it = fs::recursive_directory_iterator(out, error); !error && it != fs::recursive_directory_iterator();
-       it.increment(error)) {
-    const fs::file_status status = it->symlink_status();
-    if (fs::is_directory(status)) continue;
-    if (fs::is_regular_file(status)) {
-      total += it->file_size();
-      continue;
-    }
-    removed.push_back(it->path());
-  }
-  for (const fs::path& p : removed) {
-    fs::remove(p, error);
-    run.notes += "removed " + fs::relative(p, out).string() + " from the output folder (not a regular file)\n";
-  }
-  if (total > (256ull << 20)) {
-    fs::remove_all(out, error);
-    fs::create_directories(out, error);
-    run.notes += "the output folder held more than 256 MiB; it was emptied\n";
-  }
+  run.notes = keep_regular_files(out);
   return run;
 }
 

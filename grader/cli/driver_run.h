@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sandbox.h"
 
@@ -17,6 +18,8 @@ struct driver_limits {
   bool sanitize = false;  // no address-space limit under the sanitizers
 };
 process_limits run_limits(const driver_limits& limits);
+// What a run's environment adds to the sandbox's minimal one.
+std::vector<std::string> run_env(const driver_limits& limits);
 
 struct driver_run {
   sandbox_outcome outcome;

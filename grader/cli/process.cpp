@@ -7,6 +7,7 @@
 #include <string.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 
 #include "landlock.h"
@@ -42,12 +44,17 @@ void set_limit(int resource, rlim_t soft, rlim_t hard) {
 
 // In the child: only async-signal-safe calls until exec (the grader is multi-threaded).
 [[noreturn]] void child(const process_spec& spec, char* const* argv, char* const* envp, int out_fd, int err_fd,
-                        int status_fd, const std::vector<sock_filter>& filter) {
+                        int status_fd, int pass_fd, const std::vector<sock_filter>& filter,
+                        const std::vector<sock_filter>& state_filter) {
   ::setpgid(0, 0);
   const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
   if (null_fd >= 0) ::dup2(null_fd, 0);
   ::dup2(out_fd, 1);
   ::dup2(err_fd, 2);
+  if (pass_fd >= 0) {  // pass_fd is above 9 (see run_process); the status pipe must not be on fd 3
+    if (status_fd == 3) status_fd = ::fcntl(3, F_DUPFD_CLOEXEC, 10);
+    ::dup2(pass_fd, 3);
+  }
   // Restore what a fresh process expects (the grader may block or ignore some signals).
   sigset_t none;
   sigemptyset(&none);
@@ -84,7 +91,7 @@ void set_limit(int resource, rlim_t soft, rlim_t hard) {
   } else if (spec.landlock && !spec.landlock->apply()) {
     failed_errno = errno;
     failed_step = "landlock";
-  } else if (!install_filter(filter)) {
+  } else if (!install_filter(filter) || !install_filter(state_filter)) {
     failed_errno = errno;
     failed_step = "seccomp";
   } else {
@@ -111,6 +118,20 @@ struct capture {
 
 }  // namespace
 
+int processes_of_current_user() {
+  int count = 0;
+  const uid_t me = ::getuid();
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc", error)) {
+    struct stat st;
+    if (::stat(entry.path().c_str(), &st) == 0 && st.st_uid == me &&
+        entry.path().filename().string().find_first_not_of("0123456789") == std::string::npos) {
+      ++count;
+    }
+  }
+  return count;
+}
+
 process_result run_process(const process_spec& spec) {
   process_result result;
   if (spec.argv.empty()) {
@@ -122,10 +143,11 @@ process_result run_process(const process_spec& spec) {
   argv.push_back(nullptr);
   for (const std::string& e : spec.env) envp.push_back(const_cast<char*>(e.c_str()));
   envp.push_back(nullptr);
-  std::vector<sock_filter> filter;
+  std::vector<sock_filter> filter, state_filter;
   if (spec.sockets != process_spec::network::allowed) {
     filter = socket_filter(spec.sockets == process_spec::network::unix_and_netlink);
   }
+  if (spec.no_shared_state) state_filter = shared_state_filter();
 
   int out_pipe[2], err_pipe[2], status_pipe[2];
   if (::pipe2(out_pipe, O_CLOEXEC) != 0) {
@@ -144,10 +166,14 @@ process_result run_process(const process_spec& spec) {
     return result;
   }
 
+  // A copy above 9, so that the child's dup2 onto 0 to 3 cannot overwrite it first.
+  const int pass_fd = spec.pass_fd >= 0 ? ::fcntl(spec.pass_fd, F_DUPFD_CLOEXEC, 10) : -1;
   const auto start = clock::now();
   const pid_t pid = ::fork();
-  if (pid == 0) child(spec, argv.data(), envp.data(), out_pipe[1], err_pipe[1], status_pipe[1], filter);
+  if (pid == 0)
+    child(spec, argv.data(), envp.data(), out_pipe[1], err_pipe[1], status_pipe[1], pass_fd, filter, state_filter);
   for (int fd : {out_pipe[1], err_pipe[1], status_pipe[1]}) ::close(fd);
+  if (pass_fd >= 0) ::close(pass_fd);
   if (pid < 0) {
     result.start_error = std::string("fork: ") + std::strerror(errno);
     for (int fd : {out_pipe[0], err_pipe[0], status_pipe[0]}) ::close(fd);

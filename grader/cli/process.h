@@ -29,7 +29,9 @@ struct process_spec {
   process_limits limits;
   int uid = -1, gid = -1;  // switch to these (needs root); -1: keep
   enum class network { allowed, unix_and_netlink, none } sockets = network::allowed;  // seccomp filter on socket()
+  bool no_shared_state = false;  // seccomp: no SysV IPC, message queues or keyrings (they outlive the process)
   const landlock_ruleset* landlock = nullptr;  // applied in the child when set (the start fails if refused)
+  int pass_fd = -1;                            // given to the command as its fd 3 (else fds above 2 are closed on exec)
 };
 
 struct process_result {
@@ -47,6 +49,9 @@ struct process_result {
 };
 
 process_result run_process(const process_spec& spec);
+
+// The processes of this user that /proc shows (all of them, or a pid namespace's).
+int processes_of_current_user();
 
 // "SIGSEGV (segmentation fault)"
 std::string signal_name(int signal);

@@ -1,5 +1,6 @@
 #include "sandbox.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -63,6 +64,8 @@ std::vector<std::string> bubblewrap_prefix(const std::vector<sandbox_mount>& mou
   for (const sandbox_mount& m : mounts) {
     args.insert(args.end(), {m.writable ? "--bind" : "--ro-bind", m.host.string(), m.inside});
   }
+  // Writable: /tmp and the writable mounts only (bubblewrap's root and /dev are tmpfs folders).
+  args.insert(args.end(), {"--remount-ro", "/", "--remount-ro", "/dev"});
   args.insert(args.end(), {"--chdir", cwd.empty() ? "/tmp" : cwd, "--clearenv", "--setenv", "PATH", "/usr/bin:/bin",
                            "--setenv", "HOME", "/tmp", "--setenv", "TMPDIR", "/tmp", "--setenv", "LC_ALL", "C"});
   for (const std::string& e : env) {
@@ -96,20 +99,6 @@ void kill_all_of(int uid) {
       ::waitpid(pid, &status, 0);
     }
   }
-}
-
-int processes_of_current_user() {
-  int count = 0;
-  const uid_t me = ::getuid();
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator("/proc", error)) {
-    struct stat st;
-    if (::stat(entry.path().c_str(), &st) == 0 && st.st_uid == me &&
-        entry.path().filename().string().find_first_not_of("0123456789") == std::string::npos) {
-      ++count;
-    }
-  }
-  return count;
 }
 
 void chown_tree(const fs::path& root, int uid) {
@@ -229,6 +218,12 @@ std::string sandbox::visible(const sandbox_mount& mount) const {
 sandbox_outcome sandbox::run(const sandbox_request& request) const {
   process_spec spec;
   spec.limits = request.limits;
+  int fd_folder = -1;
+  if (!request.fd_folder.empty()) {
+    fd_folder = ::open(request.fd_folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd_folder < 0) throw std::runtime_error("cannot open " + request.fd_folder.string());
+    spec.pass_fd = fd_folder;
+  }
   int run_uid = -1;
   fs::path private_tmp;
   std::unique_ptr<landlock_ruleset> ruleset;
@@ -279,7 +274,9 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
     for (const sandbox_mount& m : request.mounts) {
       if (m.writable) chown_tree(m.host, run_uid);
     }
+    if (!request.fd_folder.empty()) chown_tree(request.fd_folder, run_uid);
   }
+
   spec.argv.insert(spec.argv.end(), request.argv.begin(), request.argv.end());
 
   const process_result r = run_process(spec);
@@ -289,6 +286,16 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
     fs::remove_all(private_tmp, ignored);
   }
 
+  if (fd_folder >= 0) ::close(fd_folder);
+  sandbox_outcome o = outcome_of(r, request.limits, mode_ == sandbox_mode::bubblewrap);
+  if (mode_ == sandbox_mode::bubblewrap && r.exited && r.exit_code == 1 && r.err.rfind("bwrap:", 0) == 0) {
+    o.what = sandbox_outcome::kind::not_started;  // bubblewrap's own set-up failed (status 1, "bwrap: ...")
+    o.detail = r.err.substr(0, r.err.find('\n'));
+  }
+  return o;
+}
+
+sandbox_outcome outcome_of(const process_result& r, const process_limits& l, bool signal_in_status) {
   sandbox_outcome o;
   o.out = r.out;
   o.err = r.err;
@@ -298,18 +305,8 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
   o.cpu_s = r.cpu_s;
   o.exit_code = r.exit_code;
   o.signal = r.signal;
-  if (mode_ == sandbox_mode::bubblewrap && r.exited) {
-    // bubblewrap reports a command killed by signal s as exit status 128 + s; its own set-up
-    // failures as status 1 with a "bwrap:" message.
-    if (r.exit_code > 128 && r.exit_code < 128 + 65) {
-      o.signal = r.exit_code - 128;
-    } else if (r.exit_code == 1 && r.err.rfind("bwrap:", 0) == 0) {
-      o.what = sandbox_outcome::kind::not_started;
-      o.detail = r.err.substr(0, r.err.find('\n'));
-      return o;
-    }
-  }
-  const process_limits& l = request.limits;
+  // bubblewrap reports a command killed by signal s as exit status 128 + s.
+  if (signal_in_status && r.exited && r.exit_code > 128 && r.exit_code < 128 + 65) o.signal = r.exit_code - 128;
   if (!r.started) {
     o.what = sandbox_outcome::kind::not_started;
     o.detail = r.start_error;

@@ -28,6 +28,9 @@ struct sandbox_request {
   std::string cwd;  // a mount's inside path (or empty: the private temporary folder)
   process_limits limits;
   std::vector<std::string> env;  // "NAME=value" on top of the minimal environment
+  // A writable folder the command reaches through its fd 3 only, never by a path (the grader's
+  // runner keeps each test's outputs there, out of the later tests' reach: runner.cpp).
+  std::filesystem::path fd_folder;
 };
 
 // What happened, classified for the feedback.
@@ -45,6 +48,10 @@ struct sandbox_outcome {
   // One sentence for a student: "ran out of time: killed after 10.0 s (wall clock)".
   std::string describe() const;
 };
+
+// What a finished run means for the feedback, from the process's result and the limits it had.
+// signal_in_status: status 128 + s is taken for signal s, as bubblewrap reports a command's signal.
+sandbox_outcome outcome_of(const process_result& r, const process_limits& limits, bool signal_in_status);
 
 class sandbox {
  public:
