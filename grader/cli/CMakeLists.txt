@@ -8,9 +8,11 @@ kit_grader_manifest("${CMAKE_BINARY_DIR}/grader/manifest.json")
 add_library(grader_cli STATIC
   atomic_file.cpp
   batch.cpp
+  batch_plan.cpp
   bench.cpp
   compile.cpp
   content_hash.cpp
+  driver_batch.cpp
   driver_run.cpp
   export_kit.cpp
   grade.cpp
@@ -41,7 +43,11 @@ target_include_directories(grader_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE
 find_package(Threads REQUIRED)
 target_link_libraries(grader_cli PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 
+# The runner of a batch of tests in one sandbox (runner.cpp), which the grader finds beside itself.
+add_executable(grader_runner runner.cpp)
+target_link_libraries(grader_runner PRIVATE grader_cli)
+
 add_executable(grader main.cpp)
 target_link_libraries(grader PRIVATE grader_cli grader_evaluation CLI11::CLI11)
 # The grader links drivers against the framework's archive; build it first.
-add_dependencies(grader kit_framework)
+add_dependencies(grader kit_framework grader_runner)

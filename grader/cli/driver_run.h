@@ -23,7 +23,8 @@ std::vector<std::string> run_env(const driver_limits& limits);
 
 struct driver_run {
   sandbox_outcome outcome;
-  std::string notes;  // what was removed from the output folder, if anything
+  std::string notes;      // what was removed from the output folder, if anything
+  bool in_batch = false;  // run by a batch's runner (driver_batch.h), not in a sandbox of its own
 };
 
 // Writes input.json (and creates out/) in job_dir, runs the driver, cleans out/.

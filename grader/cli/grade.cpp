@@ -9,7 +9,7 @@
 #include <mutex>
 #include <set>
 
-#include "driver_run.h"
+#include "driver_batch.h"
 #include "intake.h"
 #include "job_pool.h"
 #include "symbols.h"
@@ -67,6 +67,59 @@ test_result failed(const test_spec& spec, const std::string& output) {
   t.status = "failed";
   t.output = output;
   return t;
+}
+
+test_result scored(const test_spec& spec, const evaluation& e) {
+  test_result r;
+  r.spec = spec;
+  const double fraction = std::isfinite(e.fraction) ? std::clamp(e.fraction, 0.0, 1.0) : 0.0;
+  r.score = std::round(fraction * spec.points * 1e4) / 1e4;
+  r.status = fraction >= 1 - 1e-9 ? "passed" : "failed";
+  r.output = e.message;
+  r.mistake = e.mistake;
+  r.images = e.images;
+  return r;
+}
+
+// A test's result from its run: what went wrong in it, or the comparison of its outputs in `out`.
+// `note` says which of the student's files the variant linked beyond those the test names.
+test_result scored_run(const prepared_test& t, const driver_run& run, const fs::path& out, const std::string& note,
+                       const fs::path& image_dir) {
+  if (run.outcome.what == sandbox_outcome::kind::not_started) {
+    throw grader_fault("the test " + t.spec.id + " could not be run: " + run.outcome.describe());
+  }
+  if (!run.outcome.ok()) {
+    test_result r = failed(t.spec, "Your code " + run.outcome.describe() + "." + (note.empty() ? "" : "\n" + note));
+    if (!run.outcome.err.empty()) {
+      r.output += "\nIt wrote to stderr:\n" + excerpt(run.outcome.err, 2000, run.outcome.err_truncated);
+    }
+    if (!run.outcome.out.empty()) {
+      r.output += "\nIt wrote to stdout:\n" + excerpt(run.outcome.out, 1000, run.outcome.out_truncated);
+    }
+    r.wall_s = run.outcome.wall_s;
+    r.cpu_s = run.outcome.cpu_s;
+    return r;
+  }
+  evaluation e;
+  try {
+    e = evaluate(t.spec, out, t.expected, t.mistakes, t.mistake_outs, image_dir);
+  } catch (const std::exception& error) {
+    e.fraction = 0;
+    e.message = std::string("The grader could not evaluate this test's outputs: ") + error.what();
+  }
+  test_result r = scored(t.spec, e);
+  r.wall_s = run.outcome.wall_s;
+  r.cpu_s = run.outcome.cpu_s;
+  if (e.mistake) {
+    for (const mistake_model& m : t.mistakes) {
+      if (m.id == *e.mistake && r.output.find(m.description) == std::string::npos) {
+        r.output += (r.output.empty() ? "" : "\n") + std::string("Classic mistake recognised: ") + m.description;
+      }
+    }
+  }
+  if (!run.notes.empty()) r.output += "\n" + run.notes;
+  if (!note.empty()) r.output += "\n" + note;
+  return r;
 }
 
 }  // namespace
@@ -374,23 +427,20 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   const std::vector<std::string> none;
   const double built_s = seconds_since(start);
 
-  // Every test: a sandboxed run, then the trusted comparison.
+  // Every test: a sandboxed run, then the trusted comparison. A variant's runs share sandboxes
+  // (driver_batch.h): `jobs` batches of them per variant, run at once.
   make_folder(image_dir);
   result.tests.resize(context.tests.size());
-  parallel_for(context.tests.size(), jobs, [&](size_t i) {
+  std::vector<std::vector<std::vector<size_t>>> batches_of(variants.size());  // per variant: the tests of each batch
+  for (size_t i = 0; i < context.tests.size(); ++i) {
     const prepared_test& t = context.tests[i];
     if (t.build) {
       const evaluation e = evaluate_build(t.spec, build_ok, result.build_log, nothing_submitted ? result.missing_files : none);
-      test_result r;
-      r.spec = t.spec;
-      const double fraction = std::isfinite(e.fraction) ? std::clamp(e.fraction, 0.0, 1.0) : 0.0;
-      r.score = std::round(fraction * t.spec.points * 1e4) / 1e4;
-      r.status = fraction >= 1 - 1e-9 ? "passed" : "failed";
-      r.output = e.message;
-      result.tests[i] = std::move(r);
-      return;
+      result.tests[i] = scored(t.spec, e);
+      continue;
     }
-    const variant& v = variants[variant_of.at(t.student_files)];
+    const size_t which = variant_of.at(t.student_files);
+    const variant& v = variants[which];
     if (!v.compiled) {
       std::string text;
       for (const std::string& f : v.files) {
@@ -402,58 +452,42 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
                "grader links the reference's), and one of them does not compile.\n" + kit_link_failures;
       }
       result.tests[i] = failed(t.spec, text);
-      return;
+      continue;
     }
     if (!v.linked.ok) {
       result.tests[i] = failed(t.spec, "The test's driver could not be linked with your " + join(v.files, ", ") +
                                            ", so this test could not run:\n" + v.linked.log);
-      return;
+      continue;
     }
-    const fs::path job = work.path() / "runs" / std::to_string(i);
-    const driver_run run =
-        run_driver(v.binary, driver_input(t.spec.input, t.spec.id), job, {t.spec.time_limit_s, kit.sanitize}, box);
-    test_result r;
-    r.spec = t.spec;
-    r.wall_s = run.outcome.wall_s;
-    r.cpu_s = run.outcome.cpu_s;
-    if (run.outcome.what == sandbox_outcome::kind::not_started) {
-      throw grader_fault("the test " + t.spec.id + " could not be run: " + run.outcome.describe());
+    std::vector<std::vector<size_t>>& batches = batches_of[which];
+    if (batches.empty()) batches.resize(size_t(std::max(jobs, 1)));
+    size_t fewest = 0;
+    for (size_t b = 1; b < batches.size(); ++b) fewest = batches[b].size() < batches[fewest].size() ? b : fewest;
+    batches[fewest].push_back(i);
+  }
+  struct batch {
+    size_t variant;
+    std::vector<size_t> tests;
+  };
+  std::vector<batch> batches;
+  for (size_t which = 0; which < variants.size(); ++which) {
+    for (std::vector<size_t>& tests : batches_of[which]) {
+      if (!tests.empty()) batches.push_back({which, std::move(tests)});
     }
-    if (!run.outcome.ok()) {
-      r.status = "failed";
-      r.output = "Your code " + run.outcome.describe() + "." + (v.note.empty() ? "" : "\n" + v.note);
-      if (!run.outcome.err.empty()) {
-        r.output += "\nIt wrote to stderr:\n" + excerpt(run.outcome.err, 2000, run.outcome.err_truncated);
-      }
-      if (!run.outcome.out.empty()) {
-        r.output += "\nIt wrote to stdout:\n" + excerpt(run.outcome.out, 1000, run.outcome.out_truncated);
-      }
-      result.tests[i] = std::move(r);
-      return;
+  }
+  parallel_for(batches.size(), jobs, [&](size_t b) {
+    const variant& v = variants[batches[b].variant];
+    std::vector<batch_job> runs;
+    for (size_t i : batches[b].tests) {
+      const prepared_test& t = context.tests[i];
+      runs.push_back({std::to_string(i), driver_input(t.spec.input, t.spec.id), {t.spec.time_limit_s, kit.sanitize}});
     }
-    evaluation e;
-    try {
-      e = evaluate(t.spec, job / "out", t.expected, t.mistakes, t.mistake_outs, image_dir);
-    } catch (const std::exception& error) {
-      e.fraction = 0;
-      e.message = std::string("The grader could not evaluate this test's outputs: ") + error.what();
+    const fs::path root = work.path() / "runs" / std::to_string(b);
+    const std::vector<driver_run> done = run_driver_batch(v.binary, root, runs, box);
+    for (size_t k = 0; k < runs.size(); ++k) {
+      const size_t i = batches[b].tests[k];
+      result.tests[i] = scored_run(context.tests[i], done[k], root / runs[k].name / "out", v.note, image_dir);
     }
-    const double fraction = std::isfinite(e.fraction) ? std::clamp(e.fraction, 0.0, 1.0) : 0.0;
-    r.score = std::round(fraction * t.spec.points * 1e4) / 1e4;
-    r.status = fraction >= 1 - 1e-9 ? "passed" : "failed";
-    r.output = e.message;
-    r.mistake = e.mistake;
-    if (e.mistake) {
-      for (const mistake_model& m : t.mistakes) {
-        if (m.id == *e.mistake && r.output.find(m.description) == std::string::npos) {
-          r.output += (r.output.empty() ? "" : "\n") + std::string("Classic mistake recognised: ") + m.description;
-        }
-      }
-    }
-    if (!run.notes.empty()) r.output += "\n" + run.notes;
-    if (!v.note.empty()) r.output += "\n" + v.note;
-    r.images = e.images;
-    result.tests[i] = std::move(r);
   });
   result.execution_time = seconds_since(start);
   if (std::getenv("GRADER_TIMING")) {

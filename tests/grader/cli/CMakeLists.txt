@@ -9,8 +9,10 @@ find_package(nlohmann_json 3 REQUIRED)  # imported targets are per directory
 add_executable(hostile_program hostile_program.cpp)
 target_compile_options(hostile_program PRIVATE -fno-sanitize=all)
 target_link_options(hostile_program PRIVATE -fno-sanitize=all)
+target_link_libraries(hostile_program PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(grader_cli_tests
+  driver_batch_tests.cpp
   gradescope_schema.cpp
   intake_tests.cpp
   output_tests.cpp
@@ -22,7 +24,7 @@ target_compile_definitions(grader_cli_tests PRIVATE
   HOSTILE_PROGRAM="$<TARGET_FILE:hostile_program>"
   KIT_ROOT="${KIT_ROOT}"
   GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json")
-add_dependencies(grader_cli_tests hostile_program kit_framework)
+add_dependencies(grader_cli_tests hostile_program kit_framework grader_runner)
 catch_discover_tests(grader_cli_tests TEST_PREFIX "grader/cli/" PROPERTIES LABELS "grader")
 
 # Whole gradings through build/bin/grader.

@@ -438,6 +438,89 @@ TEST_CASE("hostile: an endless loop fails A2T1's tests only", "[grading][hostile
   check_hostile("", loop, expect::a2t1_fails_at_run_time, "endless loop", rlimits);
 }
 
+namespace {
+
+// A reference submission whose insideTriangle crashes on a2t1-between-integers' triangle, loops
+// on a2t1-subpixel's and exits on a2t1-degenerate's: three runs in the middle of A2T1's batches.
+fs::path crashing_on_one_input(const fs::path& dir) {
+  const fs::path submission = dir / "submission";
+  grader::write_reference_submission(kit(), "a2", submission);
+  std::string reference = grader::read_file(kit().reference("a2", "inside_triangle.cpp"));
+  const std::string signature = "bool insideTriangle(float x, float y, const Eigen::Vector3f* v) {";
+  REQUIRE(reference.find(signature) != std::string::npos);
+  reference.replace(reference.find(signature), signature.size(),
+                    "static bool reference_inside(float x, float y, const Eigen::Vector3f* v) {");
+  std::ofstream(submission / "inside_triangle.cpp")
+      << "#include <cstdlib>\n"
+      << reference << "\n"
+      << signature << "\n"
+      << "  if (v[0].x() == 2.2f && v[0].y() == 1.1f) *reinterpret_cast<volatile int*>(16) = 1;\n"
+      << "  if (v[0].x() == 0.25f && v[0].y() == 0.25f)\n    for (volatile unsigned long n = 0;; n = n + 1) {\n    }\n"
+      << "  if (v[1].x() == 2 && v[1].y() == 2 && v[2].x() == 4) std::exit(3);\n"
+      << "  return reference_inside(x, y, v);\n}\n";
+  return submission;
+}
+
+std::string without_times(std::string text) {
+  const std::string stopped = "stopped after ";
+  for (size_t at = text.find(stopped); at != std::string::npos; at = text.find(stopped, at + 1))
+    text.erase(at + stopped.size(), text.find(' ', at + stopped.size()) - at - stopped.size());
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("hostile: a crash, an endless loop or an exit on one test's input fails that test alone, as alone",
+          "[grading][hostile][batch]") {
+  if (!bubblewrap_works()) {
+    WARN("bubblewrap does not work here: no batches to test");
+    return;
+  }
+  grader::temp_dir dir("grading-test-");
+  const fs::path submission = crashing_on_one_input(dir.path());
+  const graded batched = grade("a2", submission, dir.path() / "batched");
+  const graded alone = grade("a2", submission, dir.path() / "alone", {"GRADER_BATCH=0"});
+  const std::map<std::string, std::string> failing = {
+      {"a2t1-between-integers", "crashed: SIGSEGV"}, {"a2t1-subpixel", "an endless loop?"},
+      {"a2t1-degenerate", "exited with status 3"}};
+  std::map<std::string, std::string> id_of;
+  for (const auto& file : fs::directory_iterator(kit().tests_dir("a2"))) {
+    const json test = json::parse(grader::read_file(file.path()));
+    id_of[test["name"]] = test["id"];
+  }
+  REQUIRE(batched.results["tests"].size() == alone.results["tests"].size());
+  for (size_t k = 0; k < batched.results["tests"].size(); ++k) {
+    const json& t = batched.results["tests"][k];
+    const std::string id = id_of[t["name"]];
+    INFO(id << ":\n" << t["output"]);
+    const auto phrase = failing.find(id);
+    CHECK(t["status"] == (phrase == failing.end() ? "passed" : "failed"));
+    if (phrase != failing.end()) CHECK(t["output"].get<std::string>().find(phrase->second) != std::string::npos);
+    // The same result and feedback as in a sandbox of its own.
+    const json& a = alone.results["tests"][k];
+    CHECK(a["name"] == t["name"]);
+    CHECK(a["score"] == t["score"]);
+    CHECK(without_times(a["output"]) == without_times(t["output"]));
+  }
+}
+
+TEST_CASE("hostile: a test's run finds nothing another test's run left behind", "[grading][hostile][batch]") {
+  // Each run of A2T1's driver (a static initializer) aborts when it finds a file in /tmp, /job or
+  // its output folder, or the file a lingering process of an earlier run writes, and then leaves
+  // all of those behind: the tests pass only when no run sees another's.
+  const std::string prologue = "#include <unistd.h>\n#include <cstdlib>\n#include <filesystem>\n#include <fstream>";
+  const std::string traces =
+      "  usleep(50000);\n"
+      "  for (const char* dir : {\"/tmp\", \"/job/out\"})\n"
+      "    if (!std::filesystem::is_empty(dir)) std::abort();\n"
+      "  if (std::filesystem::exists(\"/job/trace\")) std::abort();\n"
+      "  for (const char* file : {\"/tmp/trace\", \"/job/trace\", \"/job/out/trace\"}) std::ofstream(file) << 1;\n"
+      "  if (fork() == 0) {\n    setsid();\n    for (int i = 0; i < 3; ++i) close(i);\n"
+      "    for (int i = 0; i < 20000; ++i) {\n      std::ofstream(\"/tmp/heartbeat\") << i;\n      usleep(1000);\n    }\n"
+      "    _exit(0);\n  }";
+  if (bubblewrap_works()) check_hostile(prologue, traces, expect::full_marks, "");
+}
+
 TEST_CASE("hostile: a crash is reported with its signal", "[grading][hostile]") {
   // Address 16 through a volatile pointer: a store the optimiser must keep (a null one it may drop).
   const std::string crash = "  *reinterpret_cast<volatile int*>(16) = 1;";

@@ -5,21 +5,110 @@
 //   hostile_program write <path>       writes a forged results.json there (status 0 if it could)
 //   hostile_program linger <seconds>   leaves a child in its own session behind, then exits 0
 //   hostile_program output <file>      writes "ok" into <file> in the current folder
+//   hostile_program leak               status 1, saying what, when it finds a trace of an earlier
+//                                      run (files, a process, SysV IPC, a message queue, a key, a
+//                                      batch runner's folder); then leaves all of those behind
+//   hostile_program kill-parent        kills its parent (a batch's runner, or a sandbox's init)
+//   hostile_program <input.json> <out> as a driver: the mode and its argument are the input's
+//                                      "args" (driver_batch_tests.cpp)
 #include <arpa/inet.h>
+#include <fcntl.h>
+#include <linux/keyctl.h>
+#include <mqueue.h>
 #include <netinet/in.h>
+#include <signal.h>
+#include <sys/ipc.h>
+#include <sys/msg.h>
+#include <sys/sem.h>
+#include <sys/shm.h>
 #include <sys/socket.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// What an earlier run may have left where this one can look; empty when nothing.
+std::string traces_of_earlier_runs() {
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // time for a lingering process to write again
+  const std::set<std::string> expected_in_job = {"driver", "input.json", "out"};
+  std::error_code error;
+  for (const char* dir : {"/tmp", "/dev/shm", "."}) {
+    for (const auto& entry : fs::directory_iterator(dir, error)) return "a file " + entry.path().string();
+  }
+  for (const auto& entry : fs::directory_iterator("/job", error)) {
+    if (!expected_in_job.count(entry.path().filename().string())) return "a file " + entry.path().string();
+  }
+  const pid_t me = ::getpid(), parent = ::getppid();
+  for (const auto& entry : fs::directory_iterator("/proc", error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = pid_t(std::atol(name.c_str()));
+    if (pid != 1 && pid != me && pid != parent) return "a process " + name;
+    for (const auto& fd : fs::directory_iterator(entry.path() / "fd", error)) {
+      if (fs::exists(fd.path() / "plan.json", error)) return "a batch's folder through " + fd.path().string();
+    }
+  }
+  if (::shmget(0x6772, 0, 0) >= 0) return "a SysV shared memory segment";
+  if (::msgget(0x6772, 0) >= 0) return "a SysV message queue";
+  if (::semget(0x6772, 0, 0) >= 0) return "a SysV semaphore set";
+  const mqd_t queue = ::mq_open("/hostile-program", O_RDONLY);
+  if (queue != mqd_t(-1)) return "a POSIX message queue";
+  if (::syscall(SYS_request_key, "user", "hostile-program", nullptr, KEY_SPEC_USER_KEYRING) >= 0) return "a key";
+  return "";
+}
+
+void leave_traces() {
+  for (const char* file : {"/tmp/trace", "/dev/shm/trace", "trace", "/job/trace"}) std::ofstream(file) << "trace\n";
+  ::shmget(0x6772, 4096, IPC_CREAT | 0600);
+  ::msgget(0x6772, IPC_CREAT | 0600);
+  ::semget(0x6772, 1, IPC_CREAT | 0600);
+  mq_attr attributes{};
+  attributes.mq_maxmsg = 1;
+  attributes.mq_msgsize = 8;
+  ::mq_open("/hostile-program", O_CREAT | O_RDWR, 0600, &attributes);
+  ::syscall(SYS_add_key, "user", "hostile-program", "x", 1, KEY_SPEC_USER_KEYRING);
+  if (::fork() == 0) {  // a process that outlives the run, writing a trace every millisecond
+    ::setsid();
+    for (int fd = 0; fd < 3; ++fd) ::close(fd);
+    for (int i = 0; i < 20000; ++i) {
+      std::ofstream("/tmp/heartbeat") << i;
+      ::usleep(1000);
+    }
+    std::_Exit(0);
+  }
+}
+
+int run(const std::string& mode, const char* arg);
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  const std::string mode = argc > 1 ? argv[1] : "";
-  const char* arg = argc > 2 ? argv[2] : "";
+  const std::string first = argc > 1 ? argv[1] : "";
+  if (first.size() > 5 && first.compare(first.size() - 5, 5, ".json") == 0) {
+    const nlohmann::json input = nlohmann::json::parse(std::ifstream(first));
+    const std::vector<std::string> args = input.at("args");
+    return run(args.at(0), args.size() > 1 ? args[1].c_str() : "");
+  }
+  return run(first, argc > 2 ? argv[2] : "");
+}
+
+namespace {
+
+int run(const std::string& mode, const char* arg) {
   if (mode == "loop") {
     volatile unsigned long n = 0;
     for (;;) n = n + 1;
@@ -81,6 +170,18 @@ int main(int argc, char** argv) {
     out << "ok\n";
     return out ? 0 : 1;
   }
+  if (mode == "leak") {
+    const std::string found = traces_of_earlier_runs();
+    if (!found.empty()) {
+      std::fprintf(stderr, "hostile_program: found %s\n", found.c_str());
+      return 1;
+    }
+    leave_traces();
+    return 0;
+  }
+  if (mode == "kill-parent") return ::kill(::getppid(), SIGKILL) == 0 ? 0 : 1;
   std::fprintf(stderr, "hostile_program: unknown mode %s\n", mode.c_str());
   return 2;
 }
+
+}  // namespace
