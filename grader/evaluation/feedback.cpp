@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
+#include <cstdint>
 
-#include "image_io.h"
+#include "png_file.h"
 
 namespace grader {
 
@@ -122,10 +122,16 @@ std::optional<image_triple> write_png_triple(const std::filesystem::path& dir, c
       }
     const int scale = std::max(1, 256 / std::max(w, h));
     auto save = [&](const std::vector<Eigen::Vector3f>& px, const std::string& name) {
-      cv::Mat img = rst::to_image(px, w, h);
-      if (scale > 1) cv::resize(img, img, cv::Size(w * scale, h * scale), 0, 0, cv::INTER_NEAREST);
+      // Each pixel a scale x scale block; each channel rounded to the nearest integer in 0..255.
+      std::vector<std::uint8_t> rgb(size_t(w) * scale * h * scale * 3);
+      for (int y = 0; y < h * scale; ++y)
+        for (int x = 0; x < w * scale; ++x)
+          for (int c = 0; c < 3; ++c) {
+            const long v = std::lrint(px[size_t(y / scale) * w + x / scale][c]);
+            rgb[(size_t(y) * w * scale + x) * 3 + c] = std::uint8_t(std::clamp(v, 0L, 255L));
+          }
       const std::filesystem::path file = dir / (id + "_" + name + ".png");
-      rst::write_png(file.string(), img);
+      write_png(file, w * scale, h * scale, rgb);
       return file;
     };
     image_triple t;
