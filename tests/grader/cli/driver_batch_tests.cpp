@@ -38,11 +38,12 @@ TEST_CASE("batch: a crash, an endless loop, an exit or a killed runner fail that
     return;
   }
   REQUIRE(!grader::runner_program().empty());
+  // The endless ones with a short time limit; the rest with time to spare on a busy machine.
   const std::vector<batch_job> jobs = {
-      job("0", {"output", "first.txt"}), job("1", {"crash"}),      job("2", {"output", "second.txt"}),
-      job("3", {"loop"}),                job("4", {"exit", "3"}),  job("5", {"abort"}),
-      job("6", {"fork"}),                job("7", {"flood"}),      job("8", {"huge-file"}),
-      job("9", {"output", "third.txt"}), job("10", {"kill-parent"}), job("11", {"output", "last.txt"})};
+      job("0", {"output", "first.txt"}, 5), job("1", {"crash"}, 5),          job("2", {"output", "second.txt"}, 5),
+      job("3", {"loop"}),                   job("4", {"exit", "3"}, 5),      job("5", {"abort"}, 5),
+      job("6", {"fork"}),                   job("7", {"flood"}, 5),          job("8", {"huge-file"}, 5),
+      job("9", {"output", "third.txt"}, 5), job("10", {"kill-parent"}, 5), job("11", {"output", "last.txt"}, 5)};
   grader::temp_dir dir("batch-test-");
   const std::vector<driver_run> batched =
       grader::run_driver_batch(HOSTILE_PROGRAM, dir.path() / "batch", jobs, sandbox::instance());
