@@ -1,5 +1,7 @@
 #include "grade.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -236,6 +238,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
     result.execution_time = seconds_since(start);
     return result;
   }
+  const double intake_s = seconds_since(start);
   result.unknown_files = staged.unknown_files;
   result.missing_files = staged.missing_files;
   for (const std::string& note : staged.notes) result.build_log += "Submission: " + note + "\n";
@@ -265,6 +268,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
         compile_student(context.tools, context.reference.headers, staging, files[i], object_dir(files[i]), box);
     if (compiled[i].ok) symbols[i] = read_symbols(object_dir(files[i]) / (files[i] + ".o"), box);
   });
+  const double compiled_s = seconds_since(start);
   std::map<std::string, const build_step*> compile_of;
   std::map<std::string, const object_symbols*> symbols_of;
   for (size_t i = 0; i < files.size(); ++i) symbols_of[files[i]] = &symbols[i];
@@ -475,7 +479,9 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
       if (!tests.empty()) batches.push_back({which, std::move(tests)});
     }
   }
+  std::vector<double> run_s(batches.size()), compare_s(batches.size());
   parallel_for(batches.size(), jobs, [&](size_t b) {
+    const auto began = clock::now();
     const variant& v = variants[batches[b].variant];
     std::vector<batch_job> runs;
     for (size_t i : batches[b].tests) {
@@ -484,22 +490,38 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
     }
     const fs::path root = work.path() / "runs" / std::to_string(b);
     const std::vector<driver_run> done = run_driver_batch(v.binary, root, runs, box);
+    run_s[b] = seconds_since(began);
     for (size_t k = 0; k < runs.size(); ++k) {
       const size_t i = batches[b].tests[k];
       result.tests[i] = scored_run(context.tests[i], done[k], root / runs[k].name / "out", v.note, image_dir);
     }
+    compare_s[b] = seconds_since(began) - run_s[b];
   });
   result.execution_time = seconds_since(start);
   if (std::getenv("GRADER_TIMING")) {
-    double run_s = 0;
-    for (const test_result& t : result.tests) run_s += t.wall_s;
+    double driver_s = 0, batches_s = 0, comparisons_s = 0;
+    for (const test_result& t : result.tests) driver_s += t.wall_s;
+    for (size_t b = 0; b < batches.size(); ++b) {
+      batches_s += run_s[b];
+      comparisons_s += compare_s[b];
+    }
     for (size_t i = 0; i < files.size(); ++i)
       std::fprintf(stderr, "  compile %s %.2f s\n", files[i].c_str(), compiled[i].wall_s);
     for (const variant& v : variants)
       std::fprintf(stderr, "  link %s %.2f s\n", join(v.files, "+").c_str(), v.linked.wall_s);
     std::fprintf(stderr,
-                 "grader timing: %s: intake+compile+link %.2f s, tests %.2f s (sum of runs %.2f s), total %.2f s\n",
-                 label.c_str(), built_s, result.execution_time - built_s, run_s, result.execution_time);
+                 "grader timing: %s: intake %.2f s, compile %.2f s, link %.2f s, tests %.2f s (%zu sandboxes of "
+                 "%.2f s in all, the driver runs in them %.2f s; comparisons %.2f s), total %.2f s\n",
+                 label.c_str(), intake_s, compiled_s - intake_s, built_s - compiled_s, result.execution_time - built_s,
+                 batches.size(), batches_s, driver_s, comparisons_s, result.execution_time);
+    rusage self{}, children{};
+    ::getrusage(RUSAGE_SELF, &self);
+    ::getrusage(RUSAGE_CHILDREN, &children);
+    const auto cpu = [](const rusage& u) {
+      return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
+    };
+    std::fprintf(stderr, "grader timing: CPU of the grader so far %.2f s (%ld page faults), of its programs %.2f s\n",
+                 cpu(self), self.ru_minflt, cpu(children));
   }
   return result;
 }
