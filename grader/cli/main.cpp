@@ -12,6 +12,8 @@
 // grader itself failed (its reference side, a test file, the sandbox). selftest alone answers 1
 // when a public test failed. In the student kit (no reference/) only list, rubric and selftest run.
 
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iomanip>
@@ -50,6 +52,10 @@ void check_test_dirs(const std::vector<fs::path>& dirs) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Freed memory is kept for the next test's outputs, not given back and faulted in again: page
+  // faults cost the grader more than its own work on the course's (virtual) machine.
+  ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"Grades submissions of the course kit's assignments (docs/grader.md)."};
   app.require_subcommand(1);
   std::string manifest_path;
