@@ -262,7 +262,17 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   // Each compile gets its own writable folder: one file's compile cannot touch another's object.
   const auto object_dir = [&](const std::string& file) { return objects / file; };
   std::vector<object_symbols> symbols(files.size());
-  parallel_for(files.size(), jobs, [&](size_t i) {
+  // The longest compiles first (the largest files), so that the last one does not start late.
+  std::vector<size_t> by_size(files.size());
+  for (size_t i = 0; i < files.size(); ++i) by_size[i] = i;
+  const auto size_of = [&](size_t i) {
+    std::error_code error;
+    const std::uintmax_t size = fs::file_size(staging / files[i], error);
+    return error ? 0 : size;
+  };
+  std::stable_sort(by_size.begin(), by_size.end(), [&](size_t a, size_t b) { return size_of(a) > size_of(b); });
+  parallel_for(files.size(), jobs, [&](size_t k) {
+    const size_t i = by_size[k];
     make_folder(object_dir(files[i]));
     compiled[i] =
         compile_student(context.tools, context.reference.headers, staging, files[i], object_dir(files[i]), box);
@@ -435,7 +445,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   // (driver_batch.h): `jobs` batches of them per variant, run at once.
   make_folder(image_dir);
   result.tests.resize(context.tests.size());
-  std::vector<std::vector<std::vector<size_t>>> batches_of(variants.size());  // per variant: the tests of each batch
+  std::vector<std::vector<size_t>> runnable_of(variants.size());  // per variant: the tests to run
   for (size_t i = 0; i < context.tests.size(); ++i) {
     const prepared_test& t = context.tests[i];
     if (t.build) {
@@ -463,22 +473,38 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
                                            ", so this test could not run:\n" + v.linked.log);
       continue;
     }
-    std::vector<std::vector<size_t>>& batches = batches_of[which];
-    if (batches.empty()) batches.resize(size_t(std::max(jobs, 1)));
-    size_t fewest = 0;
-    for (size_t b = 1; b < batches.size(); ++b) fewest = batches[b].size() < batches[fewest].size() ? b : fewest;
-    batches[fewest].push_back(i);
+    runnable_of[which].push_back(i);
   }
+  // A test's cost, for balancing: its expected outputs' size (the run writes as much, and the
+  // comparison reads both), plus the cost of a run of its own.
+  const auto cost_of = [&](size_t i) {
+    double bytes = 1e5;
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(context.tests[i].expected, error)) bytes += double(entry.file_size(error));
+    return bytes;
+  };
   struct batch {
     size_t variant;
     std::vector<size_t> tests;
+    double cost = 0;
   };
   std::vector<batch> batches;
   for (size_t which = 0; which < variants.size(); ++which) {
-    for (std::vector<size_t>& tests : batches_of[which]) {
-      if (!tests.empty()) batches.push_back({which, std::move(tests)});
+    std::vector<std::pair<double, size_t>> tests;
+    for (size_t i : runnable_of[which]) tests.push_back({cost_of(i), i});
+    std::stable_sort(tests.begin(), tests.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    const size_t first = batches.size();
+    for (size_t b = 0; b < std::min(tests.size(), size_t(std::max(jobs, 1))); ++b) batches.push_back({which, {}});
+    for (const auto& [cost, i] : tests) {  // each to the cheapest batch of its variant so far
+      batch* cheapest = &batches[first];
+      for (size_t b = first; b < batches.size(); ++b) cheapest = batches[b].cost < cheapest->cost ? &batches[b] : cheapest;
+      cheapest->tests.push_back(i);
+      cheapest->cost += cost;
     }
   }
+  for (batch& b : batches) std::sort(b.tests.begin(), b.tests.end());
+  // The longest batches first, so that the last one does not start late.
+  std::stable_sort(batches.begin(), batches.end(), [](const batch& a, const batch& b) { return a.cost > b.cost; });
   std::vector<double> run_s(batches.size()), compare_s(batches.size());
   parallel_for(batches.size(), jobs, [&](size_t b) {
     const auto began = clock::now();
