@@ -84,6 +84,7 @@ build_step run_trusted(const toolchain& tools, const std::vector<std::string>& a
   step.wall_s = r.wall_s;
   step.ok = r.started && r.exited && r.exit_code == 0;
   step.log = trim_log(r.started ? r.err + (out ? "" : r.out) : r.start_error, 80, 12000);
+  if (r.wall_timeout) step.log += "(stopped after " + std::to_string(int(spec.limits.wall_s)) + " s of wall-clock time)\n";
   if (out) *out = r.out;
   return step;
 }

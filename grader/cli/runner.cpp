@@ -178,6 +178,11 @@ int main(int argc, char** argv) {
       spec.no_shared_state = true;
       const grader::process_result r = grader::run_process(spec);
       if (!clear_processes()) fail("processes of " + test.name + " outlived it");
+      // A test may have replaced its output folder (with a link, say): then nothing of it is kept.
+      if (::lstat(plan.out.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+        remove_tree(plan.out);
+        if (::mkdir(plan.out.c_str(), 0755) != 0) fail("cannot create " + plan.out);
+      }
       const std::string notes = grader::keep_regular_files(plan.out);
       copy_out(plan.out, test.name);
       write_at(test.name + "/stdout", r.out);

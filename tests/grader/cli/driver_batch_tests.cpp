@@ -24,14 +24,16 @@ batch_job job(const std::string& name, const std::vector<std::string>& args, dou
   return {name, nlohmann::json{{"args", args}}, {time_limit_s, false}};
 }
 
-// A sentence without the times in it, which differ from run to run.
+// A sentence without the times in it, which differ from run to run; an endless loop may hit the
+// wall-clock limit before the CPU limit on a busy machine.
 std::string without_times(const grader::sandbox_outcome& o) {
-  return o.what == kind::timed_out ? "ran out of time (" + o.detail + ")" : o.describe();
+  if (o.what == kind::timed_out || o.what == kind::cpu_limit) return "an endless loop";
+  return o.describe();
 }
 
 }  // namespace
 
-TEST_CASE("batch: a crash, an endless loop, an exit or a killed runner fail that run alone, as alone",
+TEST_CASE("batch: a crash, an endless loop, an exit, a replaced output folder or a killed runner: that run alone, as alone",
           "[batch]") {
   if (!bubblewrap_works()) {
     WARN("bubblewrap does not work here: no batches to test");
@@ -43,7 +45,8 @@ TEST_CASE("batch: a crash, an endless loop, an exit or a killed runner fail that
       job("0", {"output", "first.txt"}, 5), job("1", {"crash"}, 5),          job("2", {"output", "second.txt"}, 5),
       job("3", {"loop"}),                   job("4", {"exit", "3"}, 5),      job("5", {"abort"}, 5),
       job("6", {"fork"}),                   job("7", {"flood"}, 5),          job("8", {"huge-file"}, 5),
-      job("9", {"output", "third.txt"}, 5), job("10", {"kill-parent"}, 5), job("11", {"output", "last.txt"}, 5)};
+      job("9", {"output", "third.txt"}, 5), job("10", {"replace-out"}, 5), job("11", {"kill-parent"}, 5),
+      job("12", {"output", "last.txt"}, 5)};
   grader::temp_dir dir("batch-test-");
   const std::vector<driver_run> batched =
       grader::run_driver_batch(HOSTILE_PROGRAM, dir.path() / "batch", jobs, sandbox::instance());
@@ -52,12 +55,14 @@ TEST_CASE("batch: a crash, an endless loop, an exit or a killed runner fail that
     INFO("run " << k << ": " << jobs[k].input.dump() << ": " << batched[k].outcome.describe() << "\n"
                 << batched[k].outcome.err);
     // The runner ran each until the run that killed it; the rest ran one sandbox each.
-    CHECK(batched[k].in_batch == (k < 10));
+    CHECK(batched[k].in_batch == (k < 11));
     const driver_run alone = grader::run_driver(HOSTILE_PROGRAM, jobs[k].input, dir.path() / "alone" / jobs[k].name,
                                                 jobs[k].limits, sandbox::instance());
-    CHECK(batched[k].outcome.what == alone.outcome.what);
     CHECK(without_times(batched[k].outcome) == without_times(alone.outcome));
-    CHECK(batched[k].outcome.signal == alone.outcome.signal);
+    if (without_times(alone.outcome) != "an endless loop") {
+      CHECK(batched[k].outcome.what == alone.outcome.what);
+      CHECK(batched[k].outcome.signal == alone.outcome.signal);
+    }
     // (bubblewrap says status 128 + s for a signal s; the runner sees the signal itself)
     if (alone.outcome.signal == 0) CHECK(batched[k].outcome.exit_code == alone.outcome.exit_code);
     CHECK(batched[k].notes == alone.notes);
@@ -68,9 +73,11 @@ TEST_CASE("batch: a crash, an endless loop, an exit or a killed runner fail that
   CHECK(batched[7].outcome.what == kind::output_limit);
   CHECK(batched[8].outcome.what == kind::output_limit);
   CHECK(batched[10].outcome.ok());
+  CHECK(fs::is_empty(dir.path() / "batch" / "10" / "out"));  // the link's target is not copied
+  CHECK(batched[11].outcome.ok());
   // Each run's outputs are in its own folder, and only there.
   for (const auto& [k, file] : std::vector<std::pair<int, std::string>>{
-           {0, "first.txt"}, {2, "second.txt"}, {9, "third.txt"}, {11, "last.txt"}}) {
+           {0, "first.txt"}, {2, "second.txt"}, {9, "third.txt"}, {12, "last.txt"}}) {
     INFO(file);
     CHECK(grader::read_file(dir.path() / "batch" / std::to_string(k) / "out" / file) == "ok\n");
     CHECK(std::distance(fs::directory_iterator(dir.path() / "batch" / std::to_string(k) / "out"),

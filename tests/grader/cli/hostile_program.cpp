@@ -9,6 +9,7 @@
 //                                      run (files, a process, SysV IPC, a message queue, a key, a
 //                                      batch runner's folder); then leaves all of those behind
 //   hostile_program kill-parent        kills its parent (a batch's runner, or a sandbox's init)
+//   hostile_program replace-out        replaces /job/out by a link to /usr
 //   hostile_program <input.json> <out> as a driver: the mode and its argument are the input's
 //                                      "args" (driver_batch_tests.cpp)
 #include <arpa/inet.h>
@@ -180,6 +181,13 @@ int run(const std::string& mode, const char* arg) {
     return 0;
   }
   if (mode == "kill-parent") return ::kill(::getppid(), SIGKILL) == 0 ? 0 : 1;
+  if (mode == "replace-out") {  // its output folder by a link to /usr (a mount point in a sandbox of its own)
+    std::error_code error;
+    fs::current_path("/", error);
+    fs::remove_all("/job/out", error);
+    fs::create_directory_symlink("/usr", "/job/out", error);
+    return 0;
+  }
   std::fprintf(stderr, "hostile_program: unknown mode %s\n", mode.c_str());
   return 2;
 }
