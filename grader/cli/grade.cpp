@@ -175,11 +175,20 @@ grading_context prepare_grading(const manifest& kit, const std::string& assignme
       if (!context.tests[i].mistakes[m].input.is_null()) runs.push_back({i, int(m)});
     }
   }
+  // In `jobs` batches: the k-th run in batch k % jobs.
   std::vector<reference_run> results(runs.size());
-  parallel_for(runs.size(), jobs, [&](size_t k) {
-    const prepared_test& t = context.tests[runs[k].test];
-    const nlohmann::json& input = runs[k].mistake < 0 ? t.spec.input : t.mistakes[size_t(runs[k].mistake)].input;
-    results[k] = reference_outputs(context.reference, driver_input(input, t.spec.id), t.spec.time_limit_s, box);
+  const size_t batches = std::min(runs.size(), size_t(std::max(jobs, 1)));
+  parallel_for(batches, jobs, [&](size_t b) {
+    std::vector<nlohmann::json> inputs;
+    std::vector<double> limits;
+    for (size_t k = b; k < runs.size(); k += batches) {
+      const prepared_test& t = context.tests[runs[k].test];
+      const nlohmann::json& input = runs[k].mistake < 0 ? t.spec.input : t.mistakes[size_t(runs[k].mistake)].input;
+      inputs.push_back(driver_input(input, t.spec.id));
+      limits.push_back(t.spec.time_limit_s);
+    }
+    const std::vector<reference_run> done = reference_outputs(context.reference, inputs, limits, box);
+    for (size_t k = b, j = 0; k < runs.size(); k += batches, ++j) results[k] = done[j];
   });
   std::vector<std::vector<bool>> keep(context.tests.size());
   for (size_t i = 0; i < context.tests.size(); ++i) keep[i].assign(context.tests[i].mistakes.size(), true);

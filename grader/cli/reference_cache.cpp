@@ -13,7 +13,7 @@
 
 #include "atomic_file.h"
 #include "content_hash.h"
-#include "driver_run.h"
+#include "driver_batch.h"
 #include "job_pool.h"
 #include "precompiled_header.h"
 #include "symbols.h"
@@ -355,33 +355,53 @@ reference_run shipped_outputs(const reference_build& build, const nlohmann::json
 
 reference_run reference_outputs(const reference_build& build, const nlohmann::json& input, double time_limit_s,
                                 const sandbox& box) {
-  if (!build.shipped.empty()) return shipped_outputs(build, input);
+  return reference_outputs(build, std::vector<nlohmann::json>{input}, std::vector<double>{time_limit_s}, box).at(0);
+}
+
+std::vector<reference_run> reference_outputs(const reference_build& build, const std::vector<nlohmann::json>& inputs,
+                                             const std::vector<double>& time_limits_s, const sandbox& box) {
+  std::vector<reference_run> results(inputs.size());
+  if (!build.shipped.empty()) {
+    for (size_t k = 0; k < inputs.size(); ++k) results[k] = shipped_outputs(build, inputs[k]);
+    return results;
+  }
   static std::atomic<unsigned> counter{0};
-  const std::string key = run_key(input);
-  const fs::path done = build.dir / "runs" / key;
-  reference_run result;
-  result.out = done / "out";
+  std::vector<batch_job> jobs;
+  std::vector<size_t> missing;
+  std::vector<fs::path> done(inputs.size());
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    done[k] = build.dir / "runs" / run_key(inputs[k]);
+    results[k].out = done[k] / "out";
+    std::error_code error;
+    if (fs::exists(done[k] / "outcome.json", error)) {
+      results[k].ok = true;
+      continue;
+    }
+    jobs.push_back({std::to_string(jobs.size()), inputs[k], {time_limits_s.at(k), build.sanitize}});
+    missing.push_back(k);
+  }
+  if (jobs.empty()) return results;
+  const fs::path root = build.dir / "runs" / (".run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::error_code error;
-  if (fs::exists(done / "outcome.json", error)) {
-    result.ok = true;
-    return result;
+  fs::remove_all(root, error);
+  const std::vector<driver_run> runs = run_driver_batch(build.driver, root, jobs, box);
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    const size_t k = missing[j];
+    const fs::path job = root / jobs[j].name;
+    if (!runs[j].outcome.ok()) {
+      results[k].message = "the reference driver " + runs[j].outcome.describe() + " on the input of " +
+                           inputs[k].value("id", std::string("?")) + "\n" + trim_log(runs[j].outcome.err, 20, 3000);
+      continue;
+    }
+    for (const char* captured : {"stdout", "stderr"}) fs::remove(job / captured, error);  // a batch's
+    write_file_atomic(job / "outcome.json",
+                      nlohmann::json{{"wall_s", runs[j].outcome.wall_s}, {"cpu_s", runs[j].outcome.cpu_s}}.dump());
+    fs::rename(job, done[k], error);  // fails when another process (or an equal input) finished it first
+    results[k].ok = fs::exists(done[k] / "outcome.json");
+    if (!results[k].ok) results[k].message = "cannot store the reference's outputs in " + done[k].string();
   }
-  const fs::path job = build.dir / "runs" / (".run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  fs::remove_all(job, error);
-  const driver_run run = run_driver(build.driver, input, job, {time_limit_s, build.sanitize}, box);
-  if (!run.outcome.ok()) {
-    result.message = "the reference driver " + run.outcome.describe() + " on the input of " +
-                     input.value("id", std::string("?")) + "\n" + trim_log(run.outcome.err, 20, 3000);
-    fs::remove_all(job, error);
-    return result;
-  }
-  write_file_atomic(job / "outcome.json",
-                    nlohmann::json{{"wall_s", run.outcome.wall_s}, {"cpu_s", run.outcome.cpu_s}}.dump());
-  fs::rename(job, done, error);
-  if (error) fs::remove_all(job, error);  // another process finished the same run first
-  result.ok = fs::exists(done / "outcome.json");
-  if (!result.ok) result.message = "cannot store the reference's outputs in " + done.string();
-  return result;
+  fs::remove_all(root, error);
+  return results;
 }
 
 }  // namespace grader

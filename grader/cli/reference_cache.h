@@ -70,4 +70,8 @@ std::string run_key(const nlohmann::json& input);
 reference_run reference_outputs(const reference_build& build, const nlohmann::json& input, double time_limit_s,
                                 const sandbox& box);
 
+// The same for many inputs: the missing ones run in one batch (driver_batch.h).
+std::vector<reference_run> reference_outputs(const reference_build& build, const std::vector<nlohmann::json>& inputs,
+                                             const std::vector<double>& time_limits_s, const sandbox& box);
+
 }  // namespace grader
