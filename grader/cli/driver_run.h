@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sandbox.h"
 
@@ -17,10 +18,13 @@ struct driver_limits {
   bool sanitize = false;  // no address-space limit under the sanitizers
 };
 process_limits run_limits(const driver_limits& limits);
+// What a run's environment adds to the sandbox's minimal one.
+std::vector<std::string> run_env(const driver_limits& limits);
 
 struct driver_run {
   sandbox_outcome outcome;
-  std::string notes;  // what was removed from the output folder, if anything
+  std::string notes;      // what was removed from the output folder, if anything
+  bool in_batch = false;  // run by a batch's runner (driver_batch.h), not in a sandbox of its own
 };
 
 // Writes input.json (and creates out/) in job_dir, runs the driver, cleans out/.

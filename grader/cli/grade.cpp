@@ -1,5 +1,7 @@
 #include "grade.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,7 +11,7 @@
 #include <mutex>
 #include <set>
 
-#include "driver_run.h"
+#include "driver_batch.h"
 #include "intake.h"
 #include "job_pool.h"
 #include "symbols.h"
@@ -69,6 +71,59 @@ test_result failed(const test_spec& spec, const std::string& output) {
   return t;
 }
 
+test_result scored(const test_spec& spec, const evaluation& e) {
+  test_result r;
+  r.spec = spec;
+  const double fraction = std::isfinite(e.fraction) ? std::clamp(e.fraction, 0.0, 1.0) : 0.0;
+  r.score = std::round(fraction * spec.points * 1e4) / 1e4;
+  r.status = fraction >= 1 - 1e-9 ? "passed" : "failed";
+  r.output = e.message;
+  r.mistake = e.mistake;
+  r.images = e.images;
+  return r;
+}
+
+// A test's result from its run: what went wrong in it, or the comparison of its outputs in `out`.
+// `note` says which of the student's files the variant linked beyond those the test names.
+test_result scored_run(const prepared_test& t, const driver_run& run, const fs::path& out, const std::string& note,
+                       const fs::path& image_dir) {
+  if (run.outcome.what == sandbox_outcome::kind::not_started) {
+    throw grader_fault("the test " + t.spec.id + " could not be run: " + run.outcome.describe());
+  }
+  if (!run.outcome.ok()) {
+    test_result r = failed(t.spec, "Your code " + run.outcome.describe() + "." + (note.empty() ? "" : "\n" + note));
+    if (!run.outcome.err.empty()) {
+      r.output += "\nIt wrote to stderr:\n" + excerpt(run.outcome.err, 2000, run.outcome.err_truncated);
+    }
+    if (!run.outcome.out.empty()) {
+      r.output += "\nIt wrote to stdout:\n" + excerpt(run.outcome.out, 1000, run.outcome.out_truncated);
+    }
+    r.wall_s = run.outcome.wall_s;
+    r.cpu_s = run.outcome.cpu_s;
+    return r;
+  }
+  evaluation e;
+  try {
+    e = evaluate(t.spec, out, t.expected, t.mistakes, t.mistake_outs, image_dir);
+  } catch (const std::exception& error) {
+    e.fraction = 0;
+    e.message = std::string("The grader could not evaluate this test's outputs: ") + error.what();
+  }
+  test_result r = scored(t.spec, e);
+  r.wall_s = run.outcome.wall_s;
+  r.cpu_s = run.outcome.cpu_s;
+  if (e.mistake) {
+    for (const mistake_model& m : t.mistakes) {
+      if (m.id == *e.mistake && r.output.find(m.description) == std::string::npos) {
+        r.output += (r.output.empty() ? "" : "\n") + std::string("Classic mistake recognised: ") + m.description;
+      }
+    }
+  }
+  if (!run.notes.empty()) r.output += "\n" + run.notes;
+  if (!note.empty()) r.output += "\n" + note;
+  return r;
+}
+
 }  // namespace
 
 std::vector<test_spec> load_assignment_tests(const manifest& kit, const std::string& assignment,
@@ -120,11 +175,20 @@ grading_context prepare_grading(const manifest& kit, const std::string& assignme
       if (!context.tests[i].mistakes[m].input.is_null()) runs.push_back({i, int(m)});
     }
   }
+  // In `jobs` batches: the k-th run in batch k % jobs.
   std::vector<reference_run> results(runs.size());
-  parallel_for(runs.size(), jobs, [&](size_t k) {
-    const prepared_test& t = context.tests[runs[k].test];
-    const nlohmann::json& input = runs[k].mistake < 0 ? t.spec.input : t.mistakes[size_t(runs[k].mistake)].input;
-    results[k] = reference_outputs(context.reference, driver_input(input, t.spec.id), t.spec.time_limit_s, box);
+  const size_t batches = std::min(runs.size(), size_t(std::max(jobs, 1)));
+  parallel_for(batches, jobs, [&](size_t b) {
+    std::vector<nlohmann::json> inputs;
+    std::vector<double> limits;
+    for (size_t k = b; k < runs.size(); k += batches) {
+      const prepared_test& t = context.tests[runs[k].test];
+      const nlohmann::json& input = runs[k].mistake < 0 ? t.spec.input : t.mistakes[size_t(runs[k].mistake)].input;
+      inputs.push_back(driver_input(input, t.spec.id));
+      limits.push_back(t.spec.time_limit_s);
+    }
+    const std::vector<reference_run> done = reference_outputs(context.reference, inputs, limits, box);
+    for (size_t k = b, j = 0; k < runs.size(); k += batches, ++j) results[k] = done[j];
   });
   std::vector<std::vector<bool>> keep(context.tests.size());
   for (size_t i = 0; i < context.tests.size(); ++i) keep[i].assign(context.tests[i].mistakes.size(), true);
@@ -183,6 +247,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
     result.execution_time = seconds_since(start);
     return result;
   }
+  const double intake_s = seconds_since(start);
   result.unknown_files = staged.unknown_files;
   result.missing_files = staged.missing_files;
   for (const std::string& note : staged.notes) result.build_log += "Submission: " + note + "\n";
@@ -206,12 +271,23 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   // Each compile gets its own writable folder: one file's compile cannot touch another's object.
   const auto object_dir = [&](const std::string& file) { return objects / file; };
   std::vector<object_symbols> symbols(files.size());
-  parallel_for(files.size(), jobs, [&](size_t i) {
+  // The longest compiles first (the largest files), so that the last one does not start late.
+  std::vector<size_t> by_size(files.size());
+  for (size_t i = 0; i < files.size(); ++i) by_size[i] = i;
+  const auto size_of = [&](size_t i) {
+    std::error_code error;
+    const std::uintmax_t size = fs::file_size(staging / files[i], error);
+    return error ? 0 : size;
+  };
+  std::stable_sort(by_size.begin(), by_size.end(), [&](size_t a, size_t b) { return size_of(a) > size_of(b); });
+  parallel_for(files.size(), jobs, [&](size_t k) {
+    const size_t i = by_size[k];
     make_folder(object_dir(files[i]));
     compiled[i] =
         compile_student(context.tools, context.reference.headers, staging, files[i], object_dir(files[i]), box);
     if (compiled[i].ok) symbols[i] = read_symbols(object_dir(files[i]) / (files[i] + ".o"), box);
   });
+  const double compiled_s = seconds_since(start);
   std::map<std::string, const build_step*> compile_of;
   std::map<std::string, const object_symbols*> symbols_of;
   for (size_t i = 0; i < files.size(); ++i) symbols_of[files[i]] = &symbols[i];
@@ -374,23 +450,20 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   const std::vector<std::string> none;
   const double built_s = seconds_since(start);
 
-  // Every test: a sandboxed run, then the trusted comparison.
+  // Every test: a sandboxed run, then the trusted comparison. A variant's runs share sandboxes
+  // (driver_batch.h): `jobs` batches of them per variant, run at once.
   make_folder(image_dir);
   result.tests.resize(context.tests.size());
-  parallel_for(context.tests.size(), jobs, [&](size_t i) {
+  std::vector<std::vector<size_t>> runnable_of(variants.size());  // per variant: the tests to run
+  for (size_t i = 0; i < context.tests.size(); ++i) {
     const prepared_test& t = context.tests[i];
     if (t.build) {
       const evaluation e = evaluate_build(t.spec, build_ok, result.build_log, nothing_submitted ? result.missing_files : none);
-      test_result r;
-      r.spec = t.spec;
-      const double fraction = std::isfinite(e.fraction) ? std::clamp(e.fraction, 0.0, 1.0) : 0.0;
-      r.score = std::round(fraction * t.spec.points * 1e4) / 1e4;
-      r.status = fraction >= 1 - 1e-9 ? "passed" : "failed";
-      r.output = e.message;
-      result.tests[i] = std::move(r);
-      return;
+      result.tests[i] = scored(t.spec, e);
+      continue;
     }
-    const variant& v = variants[variant_of.at(t.student_files)];
+    const size_t which = variant_of.at(t.student_files);
+    const variant& v = variants[which];
     if (!v.compiled) {
       std::string text;
       for (const std::string& f : v.files) {
@@ -402,70 +475,88 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
                "grader links the reference's), and one of them does not compile.\n" + kit_link_failures;
       }
       result.tests[i] = failed(t.spec, text);
-      return;
+      continue;
     }
     if (!v.linked.ok) {
       result.tests[i] = failed(t.spec, "The test's driver could not be linked with your " + join(v.files, ", ") +
                                            ", so this test could not run:\n" + v.linked.log);
-      return;
+      continue;
     }
-    const fs::path job = work.path() / "runs" / std::to_string(i);
-    const driver_run run =
-        run_driver(v.binary, driver_input(t.spec.input, t.spec.id), job, {t.spec.time_limit_s, kit.sanitize}, box);
-    test_result r;
-    r.spec = t.spec;
-    r.wall_s = run.outcome.wall_s;
-    r.cpu_s = run.outcome.cpu_s;
-    if (run.outcome.what == sandbox_outcome::kind::not_started) {
-      throw grader_fault("the test " + t.spec.id + " could not be run: " + run.outcome.describe());
+    runnable_of[which].push_back(i);
+  }
+  // A test's cost, for balancing: its expected outputs' size (the run writes as much, and the
+  // comparison reads both), plus the cost of a run of its own.
+  const auto cost_of = [&](size_t i) {
+    double bytes = 1e5;
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(context.tests[i].expected, error)) bytes += double(entry.file_size(error));
+    return bytes;
+  };
+  struct batch {
+    size_t variant;
+    std::vector<size_t> tests;
+    double cost = 0;
+  };
+  std::vector<batch> batches;
+  for (size_t which = 0; which < variants.size(); ++which) {
+    std::vector<std::pair<double, size_t>> tests;
+    for (size_t i : runnable_of[which]) tests.push_back({cost_of(i), i});
+    std::stable_sort(tests.begin(), tests.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    const size_t first = batches.size();
+    for (size_t b = 0; b < std::min(tests.size(), size_t(std::max(jobs, 1))); ++b) batches.push_back({which, {}});
+    for (const auto& [cost, i] : tests) {  // each to the cheapest batch of its variant so far
+      batch* cheapest = &batches[first];
+      for (size_t b = first; b < batches.size(); ++b) cheapest = batches[b].cost < cheapest->cost ? &batches[b] : cheapest;
+      cheapest->tests.push_back(i);
+      cheapest->cost += cost;
     }
-    if (!run.outcome.ok()) {
-      r.status = "failed";
-      r.output = "Your code " + run.outcome.describe() + "." + (v.note.empty() ? "" : "\n" + v.note);
-      if (!run.outcome.err.empty()) {
-        r.output += "\nIt wrote to stderr:\n" + excerpt(run.outcome.err, 2000, run.outcome.err_truncated);
-      }
-      if (!run.outcome.out.empty()) {
-        r.output += "\nIt wrote to stdout:\n" + excerpt(run.outcome.out, 1000, run.outcome.out_truncated);
-      }
-      result.tests[i] = std::move(r);
-      return;
+  }
+  for (batch& b : batches) std::sort(b.tests.begin(), b.tests.end());
+  // The longest batches first, so that the last one does not start late.
+  std::stable_sort(batches.begin(), batches.end(), [](const batch& a, const batch& b) { return a.cost > b.cost; });
+  std::vector<double> run_s(batches.size()), compare_s(batches.size());
+  parallel_for(batches.size(), jobs, [&](size_t b) {
+    const auto began = clock::now();
+    const variant& v = variants[batches[b].variant];
+    std::vector<batch_job> runs;
+    for (size_t i : batches[b].tests) {
+      const prepared_test& t = context.tests[i];
+      runs.push_back({std::to_string(i), driver_input(t.spec.input, t.spec.id), {t.spec.time_limit_s, kit.sanitize}});
     }
-    evaluation e;
-    try {
-      e = evaluate(t.spec, job / "out", t.expected, t.mistakes, t.mistake_outs, image_dir);
-    } catch (const std::exception& error) {
-      e.fraction = 0;
-      e.message = std::string("The grader could not evaluate this test's outputs: ") + error.what();
+    const fs::path root = work.path() / "runs" / std::to_string(b);
+    const std::vector<driver_run> done = run_driver_batch(v.binary, root, runs, box);
+    run_s[b] = seconds_since(began);
+    for (size_t k = 0; k < runs.size(); ++k) {
+      const size_t i = batches[b].tests[k];
+      result.tests[i] = scored_run(context.tests[i], done[k], root / runs[k].name / "out", v.note, image_dir);
     }
-    const double fraction = std::isfinite(e.fraction) ? std::clamp(e.fraction, 0.0, 1.0) : 0.0;
-    r.score = std::round(fraction * t.spec.points * 1e4) / 1e4;
-    r.status = fraction >= 1 - 1e-9 ? "passed" : "failed";
-    r.output = e.message;
-    r.mistake = e.mistake;
-    if (e.mistake) {
-      for (const mistake_model& m : t.mistakes) {
-        if (m.id == *e.mistake && r.output.find(m.description) == std::string::npos) {
-          r.output += (r.output.empty() ? "" : "\n") + std::string("Classic mistake recognised: ") + m.description;
-        }
-      }
-    }
-    if (!run.notes.empty()) r.output += "\n" + run.notes;
-    if (!v.note.empty()) r.output += "\n" + v.note;
-    r.images = e.images;
-    result.tests[i] = std::move(r);
+    compare_s[b] = seconds_since(began) - run_s[b];
   });
   result.execution_time = seconds_since(start);
   if (std::getenv("GRADER_TIMING")) {
-    double run_s = 0;
-    for (const test_result& t : result.tests) run_s += t.wall_s;
+    double driver_s = 0, batches_s = 0, comparisons_s = 0;
+    for (const test_result& t : result.tests) driver_s += t.wall_s;
+    for (size_t b = 0; b < batches.size(); ++b) {
+      batches_s += run_s[b];
+      comparisons_s += compare_s[b];
+    }
     for (size_t i = 0; i < files.size(); ++i)
       std::fprintf(stderr, "  compile %s %.2f s\n", files[i].c_str(), compiled[i].wall_s);
     for (const variant& v : variants)
       std::fprintf(stderr, "  link %s %.2f s\n", join(v.files, "+").c_str(), v.linked.wall_s);
     std::fprintf(stderr,
-                 "grader timing: %s: intake+compile+link %.2f s, tests %.2f s (sum of runs %.2f s), total %.2f s\n",
-                 label.c_str(), built_s, result.execution_time - built_s, run_s, result.execution_time);
+                 "grader timing: %s: intake %.2f s, compile %.2f s, link %.2f s, tests %.2f s (%zu sandboxes of "
+                 "%.2f s in all, the driver runs in them %.2f s; comparisons %.2f s), total %.2f s\n",
+                 label.c_str(), intake_s, compiled_s - intake_s, built_s - compiled_s, result.execution_time - built_s,
+                 batches.size(), batches_s, driver_s, comparisons_s, result.execution_time);
+    rusage self{}, children{};
+    ::getrusage(RUSAGE_SELF, &self);
+    ::getrusage(RUSAGE_CHILDREN, &children);
+    const auto cpu = [](const rusage& u) {
+      return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
+    };
+    std::fprintf(stderr, "grader timing: CPU of the grader so far %.2f s (%ld page faults), of its programs %.2f s\n",
+                 cpu(self), self.ru_minflt, cpu(children));
   }
   return result;
 }

@@ -13,8 +13,9 @@
 
 #include "atomic_file.h"
 #include "content_hash.h"
-#include "driver_run.h"
+#include "driver_batch.h"
 #include "job_pool.h"
+#include "precompiled_header.h"
 #include "symbols.h"
 #include "temp_dir.h"
 
@@ -24,13 +25,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bump when the layout or the way things are built changes: old entries are then ignored.
-constexpr const char* cache_format = "grader reference cache 2";
-
-// Headers every task file includes, precompiled once: Eigen dominates the compile time.
-constexpr const char* pch_content =
-    "// Precompiled for the grader's compiles of task files (grader/cli/reference_cache.cpp).\n"
-    "#include <Eigen/Dense>\n#include <algorithm>\n#include <array>\n#include <cmath>\n#include <functional>\n"
-    "#include <map>\n#include <string>\n#include <tuple>\n#include <vector>\n";
+constexpr const char* cache_format = "grader reference cache 3";
 
 std::vector<std::string> header_sources(const manifest& kit, const std::string& assignment) {
   std::vector<std::string> subdirs;
@@ -74,10 +69,12 @@ nlohmann::json describe(const reference_build& b) {
   for (const fs::path& object : b.common_objects) common.push_back(object.string());
   nlohmann::json stubs = nlohmann::json::object();
   for (const auto& [file, object] : b.stub_objects) stubs[file] = object.string();
+  nlohmann::json pchs = nlohmann::json::array();
+  for (const precompiled_header& p : b.headers.pchs) pchs.push_back({{"header", p.header}, {"includes", p.includes}});
   return {{"format", cache_format}, {"assignment", b.assignment},  {"hash", b.hash},
           {"tasks", tasks},         {"symbols", b.task_symbols},   {"stubs", stubs},
           {"common", common},       {"driver", b.driver.string()}, {"include_subdirs", b.headers.include_subdirs},
-          {"pch", b.headers.pch}};
+          {"pchs", pchs}};
 }
 
 // Paths recorded relative to the entry, so the folder can be renamed into place.
@@ -93,7 +90,8 @@ reference_build load(const fs::path& dir, const nlohmann::json& j, bool sanitize
   b.driver = dir / j.at("driver").get<std::string>();
   b.headers.dir = dir / "kit";
   b.headers.include_subdirs = j.at("include_subdirs").get<std::vector<std::string>>();
-  b.headers.pch = j.at("pch");
+  for (const auto& p : j.at("pchs"))
+    b.headers.pchs.push_back({p.at("header"), p.at("includes").get<std::vector<std::string>>()});
   b.sanitize = sanitize;
   return b;
 }
@@ -125,6 +123,61 @@ void remove_abandoned_runs(const fs::path& runs) {
   }
 }
 
+// kit/pch/: the common precompiled header, and a larger one for each set of kit headers that a
+// stub of the assignment includes, when they read more than the common one and themselves (A2's
+// rasterizers' a2.h, barycentric.h and rasterizer.h bring in the framework and OpenCV's core;
+// inside_triangle.cpp's a2.h alone adds declarations only, not worth 100 MB and 8 s).
+std::vector<precompiled_header> build_pchs(const kit_headers& headers, const manifest& kit, const std::string& a,
+                                           const toolchain& tools, int jobs, std::ostream* log) {
+  const fs::path dir = headers.dir / "pch";
+  make_folder(dir);
+  const auto kit_header = [&](const std::string& name) -> fs::path {
+    for (const std::string& sub : headers.include_subdirs) {
+      if (fs::exists(headers.dir / sub / name)) return headers.dir / sub / name;
+    }
+    return {};
+  };
+  std::vector<precompiled_header> pchs = {{"pch/kit_pch.h", {}}};
+  std::set<std::vector<std::string>> seen;
+  for (const task_file& task : kit.assignment(a).tasks) {
+    std::vector<std::string> includes;
+    for (const std::string& name : quoted_includes(kit.stub(a, task.file))) {
+      if (!kit_header(name).empty()) includes.push_back(name);
+    }
+    if (includes.empty() || !seen.insert(includes).second) continue;
+    pchs.push_back({"pch/kit_pch_" + std::to_string(pchs.size()) + ".h", includes});
+  }
+  for (const precompiled_header& p : pchs) write_file_atomic(headers.dir / p.header, pch_text(p.includes));
+  const kit_headers plain{headers.dir, headers.include_subdirs, {}};
+  const std::set<std::string> common = headers_read(tools, plain, headers.dir / pchs[0].header);
+  std::vector<bool> worth(pchs.size(), true);
+  parallel_for(pchs.size() - 1, jobs, [&](size_t k) {
+    const precompiled_header& p = pchs[k + 1];
+    std::set<std::string> more = headers_read(tools, plain, headers.dir / p.header);
+    for (const std::string& file : common) more.erase(file);
+    for (const std::string& name : p.includes) more.erase(kit_header(name).string());
+    worth[k + 1] = !more.empty();
+  });
+  std::vector<precompiled_header> built;
+  std::vector<build_step> steps(pchs.size());
+  parallel_for(pchs.size(), jobs, [&](size_t k) {
+    if (worth[k]) steps[k] = compile_pch(tools, plain, headers.dir / pchs[k].header);
+  });
+  for (size_t k = 0; k < pchs.size(); ++k) {
+    if (!worth[k]) {
+      fs::remove(headers.dir / pchs[k].header);
+      continue;
+    }
+    if (steps[k].ok) {
+      built.push_back(pchs[k]);
+    } else if (log) {
+      *log << "grader: no precompiled header " << pchs[k].header << " (compiles will be slower):\n" << steps[k].log;
+    }
+    if (k == 0 && !steps[k].ok) return {};  // the larger ones hold the common one
+  }
+  return built;
+}
+
 void build_into(const fs::path& dir, reference_build& b, const manifest& kit, const toolchain& tools, int jobs,
                 const sandbox& box, std::ostream* log) {
   const std::string& a = b.assignment;
@@ -139,16 +192,9 @@ void build_into(const fs::path& dir, reference_build& b, const manifest& kit, co
       }
     }
   }
-  make_folder(b.headers.dir / "pch");
-  write_file_atomic(b.headers.dir / "pch" / "kit_pch.h", pch_content);
   if (log)
     *log << "grader: building the reference of " << a << " (once; cached in " << dir.parent_path().string() << ")\n";
-  const build_step pch = compile_pch(tools, b.headers.dir / "pch" / "kit_pch.h");
-  if (pch.ok) {
-    b.headers.pch = "pch/kit_pch.h";
-  } else if (log) {
-    *log << "grader: no precompiled header (compiles will be slower):\n" << pch.log;
-  }
+  b.headers.pchs = build_pchs(b.headers, kit, a, tools, jobs, log);
 
   // The sources to compile, trusted: every linked task file's reference, the driver, fill_not_linked.
   struct job {
@@ -309,33 +355,53 @@ reference_run shipped_outputs(const reference_build& build, const nlohmann::json
 
 reference_run reference_outputs(const reference_build& build, const nlohmann::json& input, double time_limit_s,
                                 const sandbox& box) {
-  if (!build.shipped.empty()) return shipped_outputs(build, input);
+  return reference_outputs(build, std::vector<nlohmann::json>{input}, std::vector<double>{time_limit_s}, box).at(0);
+}
+
+std::vector<reference_run> reference_outputs(const reference_build& build, const std::vector<nlohmann::json>& inputs,
+                                             const std::vector<double>& time_limits_s, const sandbox& box) {
+  std::vector<reference_run> results(inputs.size());
+  if (!build.shipped.empty()) {
+    for (size_t k = 0; k < inputs.size(); ++k) results[k] = shipped_outputs(build, inputs[k]);
+    return results;
+  }
   static std::atomic<unsigned> counter{0};
-  const std::string key = run_key(input);
-  const fs::path done = build.dir / "runs" / key;
-  reference_run result;
-  result.out = done / "out";
+  std::vector<batch_job> jobs;
+  std::vector<size_t> missing;
+  std::vector<fs::path> done(inputs.size());
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    done[k] = build.dir / "runs" / run_key(inputs[k]);
+    results[k].out = done[k] / "out";
+    std::error_code error;
+    if (fs::exists(done[k] / "outcome.json", error)) {
+      results[k].ok = true;
+      continue;
+    }
+    jobs.push_back({std::to_string(jobs.size()), inputs[k], {time_limits_s.at(k), build.sanitize}});
+    missing.push_back(k);
+  }
+  if (jobs.empty()) return results;
+  const fs::path root = build.dir / "runs" / (".run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::error_code error;
-  if (fs::exists(done / "outcome.json", error)) {
-    result.ok = true;
-    return result;
+  fs::remove_all(root, error);
+  const std::vector<driver_run> runs = run_driver_batch(build.driver, root, jobs, box);
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    const size_t k = missing[j];
+    const fs::path job = root / jobs[j].name;
+    if (!runs[j].outcome.ok()) {
+      results[k].message = "the reference driver " + runs[j].outcome.describe() + " on the input of " +
+                           inputs[k].value("id", std::string("?")) + "\n" + trim_log(runs[j].outcome.err, 20, 3000);
+      continue;
+    }
+    for (const char* captured : {"stdout", "stderr"}) fs::remove(job / captured, error);  // a batch's
+    write_file_atomic(job / "outcome.json",
+                      nlohmann::json{{"wall_s", runs[j].outcome.wall_s}, {"cpu_s", runs[j].outcome.cpu_s}}.dump());
+    fs::rename(job, done[k], error);  // fails when another process (or an equal input) finished it first
+    results[k].ok = fs::exists(done[k] / "outcome.json");
+    if (!results[k].ok) results[k].message = "cannot store the reference's outputs in " + done[k].string();
   }
-  const fs::path job = build.dir / "runs" / (".run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  fs::remove_all(job, error);
-  const driver_run run = run_driver(build.driver, input, job, {time_limit_s, build.sanitize}, box);
-  if (!run.outcome.ok()) {
-    result.message = "the reference driver " + run.outcome.describe() + " on the input of " +
-                     input.value("id", std::string("?")) + "\n" + trim_log(run.outcome.err, 20, 3000);
-    fs::remove_all(job, error);
-    return result;
-  }
-  write_file_atomic(job / "outcome.json",
-                    nlohmann::json{{"wall_s", run.outcome.wall_s}, {"cpu_s", run.outcome.cpu_s}}.dump());
-  fs::rename(job, done, error);
-  if (error) fs::remove_all(job, error);  // another process finished the same run first
-  result.ok = fs::exists(done / "outcome.json");
-  if (!result.ok) result.message = "cannot store the reference's outputs in " + done.string();
-  return result;
+  fs::remove_all(root, error);
+  return results;
 }
 
 }  // namespace grader
