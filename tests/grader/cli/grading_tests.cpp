@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "atomic_file.h"
+#include "grading_helpers.h"
 #include "bench.h"
 #include "gradescope_schema.h"
 #include "landlock.h"
@@ -37,123 +38,7 @@ extern char** environ;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-namespace {
-
-const grader::manifest& kit() {
-  static const grader::manifest m = grader::load_manifest(GRADER_MANIFEST);
-  return m;
-}
-
-struct graded {
-  grader::process_result run;
-  json results;
-  fs::path out;
-};
-
-std::vector<std::string> environment(const std::vector<std::string>& extra) {
-  std::vector<std::string> env;
-  for (char** e = environ; *e; ++e) {
-    if (std::string(*e).rfind("GRADER_SANDBOX=", 0) != 0) env.push_back(*e);
-  }
-  env.insert(env.end(), extra.begin(), extra.end());
-  return env;
-}
-
-grader::process_result run_grader(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
-  grader::process_spec spec;
-  spec.argv = {GRADER_EXE, "--manifest", GRADER_MANIFEST};
-  spec.argv.insert(spec.argv.end(), args.begin(), args.end());
-  spec.env = environment(env);
-  spec.limits.wall_s = 600;
-  spec.limits.capture_bytes = 1 << 20;
-  return grader::run_process(spec);
-}
-
-graded grade(const std::string& assignment, const fs::path& submission, const fs::path& out,
-             const std::vector<std::string>& env = {}, const std::vector<std::string>& selection = {}) {
-  graded g;
-  g.out = out;
-  std::vector<std::string> args = {"grade", assignment, submission.string(), "--out", out.string(), "--jobs", "2"};
-  args.insert(args.end(), selection.begin(), selection.end());
-  g.run = run_grader(args, env);
-  INFO("grader said:\n" << g.run.out << g.run.err);
-  REQUIRE(g.run.exited);
-  REQUIRE(g.run.exit_code == 0);
-  g.results = json::parse(grader::read_file(out / "results.json"));
-  const std::vector<std::string> errors = gradescope_schema_errors(g.results);
-  for (const std::string& e : errors) UNSCOPED_INFO(e);
-  CHECK(errors.empty());
-  return g;
-}
-
-bool has_tag(const json& test, const std::string& tag) {
-  for (const json& t : test["tags"]) {
-    if (t == tag) return true;
-  }
-  return false;
-}
-bool is_build_test(const json& test) { return test["number"].get<std::string>().rfind("0.", 0) == 0; }
-
-double max_score(const json& results) {
-  double max = 0;
-  for (const json& t : results["tests"]) max += t["max_score"].get<double>();
-  return max;
-}
-
-// A submission of the reference's task files (write_reference_submission), with inside_triangle.cpp (A2T1) given a
-// hostile prologue and a static initializer that runs before the driver's main().
-fs::path hostile_submission(const fs::path& dir, const std::string& prologue, const std::string& initializer) {
-  const fs::path submission = dir / "submission";
-  grader::write_reference_submission(kit(), "a2", submission);
-  const std::string reference = grader::read_file(kit().reference("a2", "inside_triangle.cpp"));
-  std::ofstream(submission / "inside_triangle.cpp") << prologue << "\n"
-                                                    << reference << "\nstatic const int hostile_trigger = [] {\n"
-                                                    << initializer << "\n  return 0;\n}();\n";
-  return submission;
-}
-
-enum class expect { a2t1_fails_at_run_time, a2t1_does_not_compile, full_marks };
-
-// Five of A2's tests (grader grade --test): two of A2T1's, one of each other task's and the format
-// test. A hostile submission is graded on them, so that what A2T1's file does is seen to stay in
-// A2T1's tests without waiting for every A2T1 test to run out of time, and so are the batches.
-const std::vector<std::string> five_a2_tests = {"--test", "a2-format", "--test", "a2t1-ccw", "--test", "a2t1-cw",
-                                                "--test", "a2t2-small", "--test", "a2t3-edges"};
-
-// Grades the hostile submission and checks: exit 0, the schema, A2T1's tests failed with
-// `phrase` in their feedback (or all passed), every other test passed, the score the grader's.
-void check_hostile(const std::string& prologue, const std::string& initializer, expect outcome,
-                   const std::string& phrase, const std::vector<std::string>& env = {}) {
-  grader::temp_dir dir("grading-test-");
-  const fs::path submission = hostile_submission(dir.path(), prologue, initializer);
-  const graded g = grade("a2", submission, dir.path() / "out", env, five_a2_tests);
-  CHECK(g.results["tests"].size() == five_a2_tests.size() / 2);
-  double lost = 0;
-  for (const json& t : g.results["tests"]) {
-    const std::string name = t["name"];
-    const std::string output = t["output"];
-    INFO(name << ":\n" << output);
-    const bool a2t1 = has_tag(t, "A2T1") && !is_build_test(t);
-    if (outcome == expect::full_marks || (!a2t1 && !(is_build_test(t) && outcome == expect::a2t1_does_not_compile))) {
-      CHECK(t["status"] == "passed");
-      continue;
-    }
-    CHECK(t["status"] == "failed");
-    CHECK(t["score"] == 0);
-    lost += t["max_score"].get<double>();
-    if (a2t1) CHECK(output.find(phrase) != std::string::npos);
-  }
-  CHECK(g.results["score"].get<double>() == Approx(max_score(g.results) - lost));
-  if (outcome != expect::full_marks) CHECK(lost > 0);
-}
-
-// The fallback mode (with Landlock when the kernel has it), and the bare rlimits mode.
-const std::vector<std::string> rlimits = {"GRADER_SANDBOX=rlimits"};
-const std::vector<std::string> bare_rlimits = {"GRADER_SANDBOX=rlimits-no-landlock"};
-bool bubblewrap_works() { return grader::sandbox::instance().mode() == grader::sandbox_mode::bubblewrap; }
-bool landlock_works() { return grader::landlock_ruleset::abi() > 0; }
-
-}  // namespace
+using namespace grading_test;
 
 TEST_CASE("grading: the reference's task files score full marks", "[grading][slow][no_asan]") {
   for (const std::string a : {"a0", "a1", "a2", "a3"}) {
