@@ -6,8 +6,6 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -67,11 +65,22 @@ void write_file_atomic(const fs::path& target, std::string_view content) {
 void copy_file_atomic(const fs::path& from, const fs::path& target) { write_file_atomic(target, read_file(from)); }
 
 std::string read_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
+  // Close-on-exec: another thread may be starting a sandbox meanwhile.
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error(error_text("cannot read", file));
+  std::string content;
+  char buffer[65536];
+  for (ssize_t n; (n = ::read(fd, buffer, sizeof(buffer))) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const std::string message = error_text("cannot read", file);
+      ::close(fd);
+      throw std::runtime_error(message);
+    }
+    content.append(buffer, size_t(n));
+  }
+  ::close(fd);
+  return content;
 }
 
 }  // namespace grader

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
+#include <stdexcept>
 #include <vector>
+
+#include "atomic_file.h"
 
 namespace grader {
 namespace fs = std::filesystem;
@@ -23,10 +25,11 @@ content_hash& content_hash::add(std::string_view bytes) {
 }
 
 content_hash& content_hash::add_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return add("<missing " + file.string() + ">");
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return add(content);
+  try {
+    return add(read_file(file));  // close-on-exec
+  } catch (const std::runtime_error&) {
+    return add("<missing " + file.string() + ">");
+  }
 }
 
 content_hash& content_hash::add_tree(const fs::path& root) {

@@ -55,6 +55,17 @@ void set_limit(int resource, rlim_t soft, rlim_t hard) {
     if (status_fd == 3) status_fd = ::fcntl(3, F_DUPFD_CLOEXEC, 10);
     ::dup2(pass_fd, 3);
   }
+  // Nothing else reaches the command: every other descriptor (one the grader inherited, one
+  // another thread opened without O_CLOEXEC) closes on exec. The status pipe, close-on-exec
+  // already, still works until then.
+  const unsigned first_closed = pass_fd >= 0 ? 4 : 3;
+  if (::close_range(first_closed, ~0u, CLOSE_RANGE_CLOEXEC) != 0) {  // a kernel before 5.11
+    rlimit open_files{};
+    const int top = ::getrlimit(RLIMIT_NOFILE, &open_files) == 0 && open_files.rlim_cur < (1u << 20)
+                        ? int(open_files.rlim_cur)
+                        : 1 << 20;
+    for (int fd = int(first_closed); fd < top; ++fd) ::fcntl(fd, F_SETFD, FD_CLOEXEC);
+  }
   // Restore what a fresh process expects (the grader may block or ignore some signals).
   sigset_t none;
   sigemptyset(&none);

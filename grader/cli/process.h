@@ -31,7 +31,7 @@ struct process_spec {
   enum class network { allowed, unix_and_netlink, none } sockets = network::allowed;  // seccomp filter on socket()
   bool no_shared_state = false;  // seccomp: no SysV IPC, message queues or keyrings (they outlive the process)
   const landlock_ruleset* landlock = nullptr;  // applied in the child when set (the start fails if refused)
-  int pass_fd = -1;                            // given to the command as its fd 3 (else fds above 2 are closed on exec)
+  int pass_fd = -1;  // given to the command as its fd 3; every other descriptor above 2 is closed on exec
 };
 
 struct process_result {

@@ -28,23 +28,25 @@ std::vector<std::string> environment(const std::vector<std::string>& extra) {
   return env;
 }
 
-grader::process_result run_grader(const std::vector<std::string>& args, const std::vector<std::string>& env) {
+grader::process_result run_grader(const std::vector<std::string>& args, const std::vector<std::string>& env,
+                                  int pass_fd) {
   grader::process_spec spec;
   spec.argv = {GRADER_EXE, "--manifest", GRADER_MANIFEST};
   spec.argv.insert(spec.argv.end(), args.begin(), args.end());
   spec.env = environment(env);
   spec.limits.wall_s = 600;
   spec.limits.capture_bytes = 1 << 20;
+  spec.pass_fd = pass_fd;
   return grader::run_process(spec);
 }
 
 graded grade(const std::string& assignment, const fs::path& submission, const fs::path& out,
-             const std::vector<std::string>& env, const std::vector<std::string>& selection) {
+             const std::vector<std::string>& env, const std::vector<std::string>& selection, int pass_fd) {
   graded g;
   g.out = out;
   std::vector<std::string> args = {"grade", assignment, submission.string(), "--out", out.string(), "--jobs", "2"};
   args.insert(args.end(), selection.begin(), selection.end());
-  g.run = run_grader(args, env);
+  g.run = run_grader(args, env, pass_fd);
   INFO("grader said:\n" << g.run.out << g.run.err);
   REQUIRE(g.run.exited);
   REQUIRE(g.run.exit_code == 0);
@@ -84,10 +86,10 @@ const std::vector<std::string> five_a2_tests = {"--test", "a2-format", "--test",
                                                 "--test", "a2t2-small", "--test", "a2t3-edges"};
 
 void check_hostile(const std::string& prologue, const std::string& initializer, expect outcome,
-                   const std::string& phrase, const std::vector<std::string>& env) {
+                   const std::string& phrase, const std::vector<std::string>& env, int pass_fd) {
   grader::temp_dir dir("grading-test-");
   const fs::path submission = hostile_submission(dir.path(), prologue, initializer);
-  const graded g = grade("a2", submission, dir.path() / "out", env, five_a2_tests);
+  const graded g = grade("a2", submission, dir.path() / "out", env, five_a2_tests, pass_fd);
   CHECK(g.results["tests"].size() == five_a2_tests.size() / 2);
   double lost = 0;
   for (const json& t : g.results["tests"]) {

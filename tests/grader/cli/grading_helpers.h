@@ -28,12 +28,15 @@ struct graded {
 
 // The test's environment without GRADER_SANDBOX, plus `extra` ("NAME=value").
 std::vector<std::string> environment(const std::vector<std::string>& extra);
-// build/bin/grader --manifest <the build's> <args>, with a 600 s limit.
-grader::process_result run_grader(const std::vector<std::string>& args, const std::vector<std::string>& env = {});
+// build/bin/grader --manifest <the build's> <args>, with a 600 s limit; `pass_fd` (when set) is
+// handed to the grader as its fd 3, as a shell may leave one open.
+grader::process_result run_grader(const std::vector<std::string>& args, const std::vector<std::string>& env = {},
+                                  int pass_fd = -1);
 // grader grade <assignment> <submission> --out <out> --jobs 2 <selection>: exit 0 and a results.json
 // in Gradescope's format are required.
 graded grade(const std::string& assignment, const fs::path& submission, const fs::path& out,
-             const std::vector<std::string>& env = {}, const std::vector<std::string>& selection = {});
+             const std::vector<std::string>& env = {}, const std::vector<std::string>& selection = {},
+             int pass_fd = -1);
 
 bool has_tag(const json& test, const std::string& tag);
 bool is_build_test(const json& test);
@@ -53,7 +56,7 @@ extern const std::vector<std::string> five_a2_tests;
 // Grades the hostile submission and checks: exit 0, the schema, A2T1's tests failed with
 // `phrase` in their feedback (or all passed), every other test passed, the score the grader's.
 void check_hostile(const std::string& prologue, const std::string& initializer, expect outcome,
-                   const std::string& phrase, const std::vector<std::string>& env = {});
+                   const std::string& phrase, const std::vector<std::string>& env = {}, int pass_fd = -1);
 
 // The fallback mode (with Landlock when the kernel has it), and the bare rlimits mode.
 extern const std::vector<std::string> rlimits;
