@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdlib>
+#include <iostream>
 #include <mutex>
 
 #include "atomic_file.h"
@@ -25,7 +26,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bump when the layout or the way things are built changes: old entries are then ignored.
-constexpr const char* cache_format = "grader reference cache 3";
+constexpr const char* cache_format = "grader reference cache 4";
 
 std::vector<std::string> header_sources(const manifest& kit, const std::string& assignment) {
   std::vector<std::string> subdirs;
@@ -61,8 +62,64 @@ std::vector<fs::path> driver_sources(const manifest& kit, const std::string& ass
 
 std::string object_key(const std::string& assignment, const std::string& file) { return assignment + "/" + file; }
 
-// Describes a finished build for later processes (everything else is derived from the layout).
-nlohmann::json describe(const reference_build& b) {
+// The hash of each regular file under `root`, by path relative to it: recorded when an entry is
+// cached, compared before it is used.
+nlohmann::json file_hashes(const fs::path& root, const std::vector<fs::path>& files) {
+  nlohmann::json hashes = nlohmann::json::object();
+  for (const fs::path& file : files) hashes[file.generic_string()] = content_hash().add_file(root / file).hex();
+  return hashes;
+}
+
+std::vector<fs::path> files_under(const fs::path& root) {
+  std::vector<fs::path> files;
+  std::error_code error;
+  for (auto it = fs::recursive_directory_iterator(root, error); !error && it != fs::recursive_directory_iterator();
+       it.increment(error)) {
+    if (it->is_regular_file()) files.push_back(fs::relative(it->path(), root));
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// What no longer is as recorded: a file changed, missing, or not recorded (under root, when
+// `every_file`, a file that is not in the record counts too). Empty when all is as it was.
+std::vector<std::string> changed_files(const fs::path& root, const nlohmann::json& recorded, bool every_file) {
+  std::vector<std::string> changed;
+  if (!recorded.is_object()) return {root.string() + " (no record of its files)"};
+  for (const auto& [name, hash] : recorded.items()) {
+    if (!hash.is_string() || content_hash().add_file(root / name).hex() != hash.get<std::string>())
+      changed.push_back((root / name).string());
+  }
+  if (every_file) {
+    for (const fs::path& file : files_under(root)) {
+      if (!recorded.contains(file.generic_string())) changed.push_back((root / file).string());
+    }
+  }
+  return changed;
+}
+
+void warn_changed(const std::vector<std::string>& changed, const std::string& what) {
+  std::string names;
+  for (size_t k = 0; k < changed.size() && k < 5; ++k) names += (k ? ", " : "") + changed[k];
+  if (changed.size() > 5) names += " and " + std::to_string(changed.size() - 5) + " more";
+  std::cerr << "grader: warning: the reference cache's " << names
+            << " changed since it was cached (it does not match the hash recorded then); " << what << "\n";
+}
+
+// The entry's files that a grading uses as they are: the driver and the objects (the headers and
+// precompiled headers are only read by compiles).
+std::vector<fs::path> build_files(const reference_build& b) {
+  std::vector<fs::path> files;
+  if (!b.driver.empty()) files.push_back(b.driver);
+  for (const auto& [key, object] : b.task_objects) files.push_back(object);
+  for (const auto& [file, object] : b.stub_objects) files.push_back(object);
+  for (const fs::path& object : b.common_objects) files.push_back(object);
+  return files;
+}
+
+// Describes a finished build in `dir` for later processes (everything else is derived from the
+// layout), with the hashes of the files a grading uses as they are.
+nlohmann::json describe(const reference_build& b, const fs::path& dir) {
   nlohmann::json tasks = nlohmann::json::object();
   for (const auto& [key, object] : b.task_objects) tasks[key] = object.string();
   nlohmann::json common = nlohmann::json::array();
@@ -74,7 +131,7 @@ nlohmann::json describe(const reference_build& b) {
   return {{"format", cache_format}, {"assignment", b.assignment},  {"hash", b.hash},
           {"tasks", tasks},         {"symbols", b.task_symbols},   {"stubs", stubs},
           {"common", common},       {"driver", b.driver.string()}, {"include_subdirs", b.headers.include_subdirs},
-          {"pchs", pchs}};
+          {"pchs", pchs},           {"files", file_hashes(dir, build_files(b))}};
 }
 
 // Paths recorded relative to the entry, so the folder can be renamed into place.
@@ -111,7 +168,8 @@ class file_lock {
 
 std::mutex build_mutex;  // threads of one process; the lock file is for other processes
 
-// Runs of grader processes that were killed: runs/.run-<pid>-<n> whose process is gone.
+// Runs of grader processes that were killed: runs/.run-<pid>-<n> (and .run-<pid>-stale-<n>, a
+// changed entry on its way out) whose process is gone.
 void remove_abandoned_runs(const fs::path& runs) {
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(runs, error)) {
@@ -287,6 +345,11 @@ reference_build prepare_reference(const manifest& kit, const toolchain& tools, c
     try {
       const nlohmann::json j = nlohmann::json::parse(read_file(dir / "build.json"));
       if (j.value("format", "") != cache_format) return std::nullopt;
+      const std::vector<std::string> changed = changed_files(dir, j.value("files", nlohmann::json()), false);
+      if (!changed.empty()) {
+        warn_changed(changed, "building the reference again");
+        return std::nullopt;
+      }
       return load(dir, j, kit.sanitize);
     } catch (const std::exception&) {
       return std::nullopt;
@@ -320,7 +383,7 @@ reference_build prepare_reference(const manifest& kit, const toolchain& tools, c
     throw;
   }
   make_folder(building / "runs");
-  write_file_atomic(building / "build.json", describe(b).dump(2));
+  write_file_atomic(building / "build.json", describe(b, building).dump(2));
   fs::remove_all(dir, error);  // a damaged earlier attempt
   fs::rename(building, dir, error);
   if (error) throw grader_fault("cannot move the reference build into " + dir.string() + ": " + error.message());
@@ -374,8 +437,21 @@ std::vector<reference_run> reference_outputs(const reference_build& build, const
     results[k].out = done[k] / "out";
     std::error_code error;
     if (fs::exists(done[k] / "outcome.json", error)) {
-      results[k].ok = true;
-      continue;
+      nlohmann::json recorded;
+      try {
+        recorded = nlohmann::json::parse(read_file(done[k] / "outcome.json")).value("files", nlohmann::json());
+      } catch (const std::exception&) {
+      }
+      const std::vector<std::string> changed = changed_files(results[k].out, recorded, true);
+      if (changed.empty()) {
+        results[k].ok = true;
+        continue;
+      }
+      warn_changed(changed, "running the reference again on the input of " + inputs[k].value("id", std::string("?")));
+      // Out of the way first (a rename), so that no reader finds it half removed.
+      const fs::path stale = build.dir / "runs" / (".run-" + std::to_string(::getpid()) + "-stale-" + std::to_string(counter++));
+      fs::rename(done[k], stale, error);
+      fs::remove_all(stale, error);
     }
     jobs.push_back({std::to_string(jobs.size()), inputs[k], {time_limits_s.at(k), build.sanitize}});
     missing.push_back(k);
@@ -394,8 +470,10 @@ std::vector<reference_run> reference_outputs(const reference_build& build, const
       continue;
     }
     for (const char* captured : {"stdout", "stderr"}) fs::remove(job / captured, error);  // a batch's
-    write_file_atomic(job / "outcome.json",
-                      nlohmann::json{{"wall_s", runs[j].outcome.wall_s}, {"cpu_s", runs[j].outcome.cpu_s}}.dump());
+    write_file_atomic(job / "outcome.json", nlohmann::json{{"wall_s", runs[j].outcome.wall_s},
+                                                           {"cpu_s", runs[j].outcome.cpu_s},
+                                                           {"files", file_hashes(job / "out", files_under(job / "out"))}}
+                                                .dump());
     fs::rename(job, done[k], error);  // fails when another process (or an equal input) finished it first
     results[k].ok = fs::exists(done[k] / "outcome.json");
     if (!results[k].ok) results[k].message = "cannot store the reference's outputs in " + done[k].string();

@@ -111,6 +111,25 @@ void chown_tree(const fs::path& root, int uid) {
   }
 }
 
+// After a run: what was handed to the run's user goes back to the grader's own, and nothing in it
+// stays writable by others (group, world) or set-id, so no later run under that user can change
+// it (a reference output in the cache, a driver). Links are changed, never followed.
+void hand_back(const fs::path& root) {
+  const auto take = [](const fs::path& path) {
+    struct stat st;
+    if (::lstat(path.c_str(), &st) != 0) return;
+    ::lchown(path.c_str(), ::geteuid(), ::getegid());
+    if (!S_ISLNK(st.st_mode)) ::chmod(path.c_str(), st.st_mode & 0755);
+  };
+  take(root);
+  std::error_code error;
+  if (!fs::is_directory(fs::symlink_status(root, error))) return;
+  for (auto it = fs::recursive_directory_iterator(root, error); !error && it != fs::recursive_directory_iterator();
+       it.increment(error)) {
+    take(it->path());
+  }
+}
+
 bool contains(const std::string& text, const char* what) { return text.find(what) != std::string::npos; }
 
 // In a sanitizer build a crash is a report and an exit status: "AddressSanitizer: SEGV on unknown
@@ -284,6 +303,12 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
     if (run_uid >= 0) kill_all_of(run_uid);
     std::error_code ignored;
     fs::remove_all(private_tmp, ignored);
+  }
+  if (run_uid >= 0) {  // its processes are gone (bubblewrap's pid namespace, or kill_all_of)
+    for (const sandbox_mount& m : request.mounts) {
+      if (m.writable) hand_back(m.host);
+    }
+    if (!request.fd_folder.empty()) hand_back(request.fd_folder);
   }
 
   if (fd_folder >= 0) ::close(fd_folder);

@@ -71,8 +71,9 @@ class sandbox {
   std::string visible(const sandbox_mount& mount) const;
 
   // Writable mounts are handed over to the user id the command runs as (when the grader is root:
-  // nobody under bubblewrap, a throwaway id in rlimits mode). Read-only mounts and the folders
-  // above them must be readable by that user.
+  // nobody under bubblewrap, a throwaway id in rlimits mode), and back to the grader's own user
+  // after the run, with no write permission left for group or others. Read-only mounts and the
+  // folders above them must be readable by that user.
   sandbox_outcome run(const sandbox_request& request) const;
 
  private:
