@@ -104,7 +104,10 @@ test_result scored_run(const prepared_test& t, const driver_run& run, const fs::
   }
   evaluation e;
   try {
-    e = evaluate(t.spec, out, t.expected, t.mistakes, t.mistake_outs, image_dir);
+    // No pictures of a hidden test: its expected image is what it hides (the report shows none of
+    // its feedback, results.json carries no images, and out/images may be handed on).
+    const fs::path pictures = t.spec.visibility == visibility::hidden ? fs::path() : image_dir;
+    e = evaluate(t.spec, out, t.expected, t.mistakes, t.mistake_outs, pictures);
   } catch (const std::exception& error) {
     e.fraction = 0;
     e.message = std::string("The grader could not evaluate this test's outputs: ") + error.what();

@@ -9,13 +9,15 @@
 //   grader export-kit <dir> [--jobs N]
 //   grader package gradescope <assignment> [-o autograder.zip]
 // Exit status: 0 when grading completed (whatever the score), 2 for a usage error, 3 when the
-// grader itself failed (its reference side, a test file, the sandbox). selftest alone answers 1
+// grader itself failed (its reference side, a test file, the sandbox, or a bare rlimits sandbox
+// not allowed by GRADER_ALLOW_UNSAFE_SANDBOX=1). selftest alone answers 1
 // when a public test failed. In the student kit (no reference/) only list, rubric and selftest run.
 
 #include <malloc.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 
@@ -32,6 +34,7 @@
 #include "result_table.h"
 #include "results.h"
 #include "rubric.h"
+#include "landlock.h"
 #include "sandbox.h"
 #include "selftest.h"
 #include "submission_output.h"
@@ -226,6 +229,19 @@ int main(int argc, char** argv) {
     if (*selftest) assignment = self.assignment;
     if (!*export_cmd) kit.assignment(assignment);  // a usage error when unknown
     const sandbox& box = sandbox::instance();
+    // Bare rlimits hides no file from student code: only when asked for by name (the student
+    // kit, with nothing hidden, needs no asking).
+    const char* allow_unsafe = std::getenv("GRADER_ALLOW_UNSAFE_SANDBOX");
+    if (box.mode() == sandbox_mode::rlimits && !box.landlock() && kit.has_reference &&
+        !(allow_unsafe && std::string(allow_unsafe) == "1")) {
+      throw std::runtime_error(
+          "refusing to run student code in the bare rlimits sandbox (" + sandbox::fallback_reason() +
+          (landlock_ruleset::abi() > 0 ? "" : "; and this kernel has no Landlock") +
+          "): it hides no file, so a submission could read the reference, the hidden tests, the cached expected "
+          "outputs and other submissions (docs/instructors.md, \"What a submission can reach\"). Install bubblewrap "
+          "(Debian package bubblewrap) where user namespaces work, or use a kernel with Landlock; to grade anyway, "
+          "unsafely, set GRADER_ALLOW_UNSAFE_SANDBOX=1");
+    }
     if (box.mode() == sandbox_mode::rlimits) {
       std::cerr << "grader: sandbox in " << box.mode_name() << " mode: " << sandbox::fallback_reason() << ". "
                 << (box.landlock() ? "Landlock limits what student code can reach; the resource limits hold."

@@ -11,7 +11,9 @@
 //               content-addressed by a hash of that input, so a new or changed test file only
 //               adds a run
 // Other grader processes may build the same entry at the same time: a lock file serialises the
-// build and every entry appears by an atomic rename.
+// build and every entry appears by an atomic rename. The content hashes of a run's outputs (in
+// its outcome.json) and of the driver and objects (in build.json) are recorded when they are made
+// and checked before use: what changed is named in a warning and made again.
 
 #include <filesystem>
 #include <map>

@@ -161,7 +161,7 @@ std::string& probe_note() {
 sandbox_mode probe() {
   if (const char* forced = std::getenv("GRADER_SANDBOX")) {
     if (std::string(forced) == "rlimits" || std::string(forced) == "rlimits-no-landlock") {
-      probe_note() = "the rlimits mode was asked for ($GRADER_SANDBOX=rlimits)";
+      probe_note() = "the rlimits mode was asked for ($GRADER_SANDBOX=" + std::string(forced) + ")";
       return sandbox_mode::rlimits;
     }
   }

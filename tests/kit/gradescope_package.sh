@@ -9,7 +9,8 @@
 #   2. the zip is unpacked into <root>/source and its setup.sh runs with AUTOGRADER_ROOT=<root>
 #      (the packages are installed already: no network);
 #   3. as root: the sources, the reference's driver and outputs and the results folder are closed to
-#      another user id (setpriv), and the grading runs with $GRADER_SANDBOX=rlimits-no-landlock, as in
+#      another user id (setpriv), and the grading runs with $GRADER_SANDBOX=rlimits-no-landlock
+#      (and GRADER_ALLOW_UNSAFE_SANDBOX=1, without which the grader refuses that mode), as in
 #      a container where bubblewrap cannot run: student code under a throwaway user id, which must
 #      still reach the headers and objects it compiles and links with;
 #   4. each sample of grader/samples/<a>/ is copied into <root>/submission and graded by
@@ -75,7 +76,7 @@ echo "zip: $(stat -c %s "$work/autograder.zip") bytes, $(wc -l <<<"$listing") en
 as_root=0
 if [[ $(id -u) -eq 0 ]]; then
   as_root=1
-  export GRADER_SANDBOX=rlimits-no-landlock
+  export GRADER_SANDBOX=rlimits-no-landlock GRADER_ALLOW_UNSAFE_SANDBOX=1  # refused unless allowed
 else
   echo "note: not root: student code runs as this user, and the closed folders are not checked"
 fi

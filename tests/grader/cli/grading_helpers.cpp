@@ -112,7 +112,7 @@ void check_hostile(const std::string& prologue, const std::string& initializer, 
 
 extern const std::vector<std::string> rlimits, bare_rlimits;
 const std::vector<std::string> rlimits = {"GRADER_SANDBOX=rlimits"};
-const std::vector<std::string> bare_rlimits = {"GRADER_SANDBOX=rlimits-no-landlock"};
+const std::vector<std::string> bare_rlimits = {"GRADER_SANDBOX=rlimits-no-landlock", "GRADER_ALLOW_UNSAFE_SANDBOX=1"};
 bool bubblewrap_works() { return grader::sandbox::instance().mode() == grader::sandbox_mode::bubblewrap; }
 bool landlock_works() { return grader::landlock_ruleset::abi() > 0; }
 

@@ -58,7 +58,8 @@ extern const std::vector<std::string> five_a2_tests;
 void check_hostile(const std::string& prologue, const std::string& initializer, expect outcome,
                    const std::string& phrase, const std::vector<std::string>& env = {}, int pass_fd = -1);
 
-// The fallback mode (with Landlock when the kernel has it), and the bare rlimits mode.
+// The fallback mode (with Landlock when the kernel has it), and the bare rlimits mode (allowed as
+// unsafe: the grader refuses it otherwise).
 extern const std::vector<std::string> rlimits;
 extern const std::vector<std::string> bare_rlimits;
 bool bubblewrap_works();
