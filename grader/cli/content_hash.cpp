@@ -32,7 +32,7 @@ content_hash& content_hash::add_file(const fs::path& file) {
   }
 }
 
-content_hash& content_hash::add_tree(const fs::path& root) {
+std::vector<fs::path> regular_files_under(const fs::path& root) {
   std::vector<fs::path> files;
   std::error_code error;
   for (auto it = fs::recursive_directory_iterator(root, error); !error && it != fs::recursive_directory_iterator();
@@ -40,6 +40,11 @@ content_hash& content_hash::add_tree(const fs::path& root) {
     if (it->is_regular_file()) files.push_back(fs::relative(it->path(), root));
   }
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+content_hash& content_hash::add_tree(const fs::path& root) {
+  const std::vector<fs::path> files = regular_files_under(root);
   add("tree " + root.filename().string());
   for (const fs::path& file : files) {
     add(file.generic_string());

@@ -8,8 +8,12 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace grader {
+
+// The regular files under root, as paths relative to it, in sorted order.
+std::vector<std::filesystem::path> regular_files_under(const std::filesystem::path& root);
 
 class content_hash {
  public:

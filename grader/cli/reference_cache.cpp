@@ -70,17 +70,6 @@ nlohmann::json file_hashes(const fs::path& root, const std::vector<fs::path>& fi
   return hashes;
 }
 
-std::vector<fs::path> files_under(const fs::path& root) {
-  std::vector<fs::path> files;
-  std::error_code error;
-  for (auto it = fs::recursive_directory_iterator(root, error); !error && it != fs::recursive_directory_iterator();
-       it.increment(error)) {
-    if (it->is_regular_file()) files.push_back(fs::relative(it->path(), root));
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 // What no longer is as recorded: a file changed, missing, or not recorded (under root, when
 // `every_file`, a file that is not in the record counts too). Empty when all is as it was.
 std::vector<std::string> changed_files(const fs::path& root, const nlohmann::json& recorded, bool every_file) {
@@ -91,7 +80,7 @@ std::vector<std::string> changed_files(const fs::path& root, const nlohmann::jso
       changed.push_back((root / name).string());
   }
   if (every_file) {
-    for (const fs::path& file : files_under(root)) {
+    for (const fs::path& file : regular_files_under(root)) {
       if (!recorded.contains(file.generic_string())) changed.push_back((root / file).string());
     }
   }
@@ -472,7 +461,7 @@ std::vector<reference_run> reference_outputs(const reference_build& build, const
     for (const char* captured : {"stdout", "stderr"}) fs::remove(job / captured, error);  // a batch's
     write_file_atomic(job / "outcome.json", nlohmann::json{{"wall_s", runs[j].outcome.wall_s},
                                                            {"cpu_s", runs[j].outcome.cpu_s},
-                                                           {"files", file_hashes(job / "out", files_under(job / "out"))}}
+                                                           {"files", file_hashes(job / "out", regular_files_under(job / "out"))}}
                                                 .dump());
     fs::rename(job, done[k], error);  // fails when another process (or an equal input) finished it first
     results[k].ok = fs::exists(done[k] / "outcome.json");

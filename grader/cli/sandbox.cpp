@@ -101,33 +101,32 @@ void kill_all_of(int uid) {
   }
 }
 
-void chown_tree(const fs::path& root, int uid) {
-  ::lchown(root.c_str(), uid_t(uid), gid_t(uid));
+// `change` on root and everything under it, never through a link.
+template <typename F>
+void for_tree(const fs::path& root, F change) {
+  change(root);
   std::error_code error;
   if (!fs::is_directory(fs::symlink_status(root, error))) return;
   for (auto it = fs::recursive_directory_iterator(root, error); !error && it != fs::recursive_directory_iterator();
        it.increment(error)) {
-    ::lchown(it->path().c_str(), uid_t(uid), gid_t(uid));
+    change(it->path());
   }
+}
+
+void chown_tree(const fs::path& root, int uid) {
+  for_tree(root, [uid](const fs::path& path) { ::lchown(path.c_str(), uid_t(uid), gid_t(uid)); });
 }
 
 // After a run: what was handed to the run's user goes back to the grader's own, and nothing in it
 // stays writable by others (group, world) or set-id, so no later run under that user can change
 // it (a reference output in the cache, a driver). Links are changed, never followed.
 void hand_back(const fs::path& root) {
-  const auto take = [](const fs::path& path) {
+  for_tree(root, [](const fs::path& path) {
     struct stat st;
     if (::lstat(path.c_str(), &st) != 0) return;
     ::lchown(path.c_str(), ::geteuid(), ::getegid());
     if (!S_ISLNK(st.st_mode)) ::chmod(path.c_str(), st.st_mode & 0755);
-  };
-  take(root);
-  std::error_code error;
-  if (!fs::is_directory(fs::symlink_status(root, error))) return;
-  for (auto it = fs::recursive_directory_iterator(root, error); !error && it != fs::recursive_directory_iterator();
-       it.increment(error)) {
-    take(it->path());
-  }
+  });
 }
 
 bool contains(const std::string& text, const char* what) { return text.find(what) != std::string::npos; }
