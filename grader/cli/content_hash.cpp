@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
+#include <stdexcept>
 #include <vector>
+
+#include "atomic_file.h"
 
 namespace grader {
 namespace fs = std::filesystem;
@@ -23,13 +25,14 @@ content_hash& content_hash::add(std::string_view bytes) {
 }
 
 content_hash& content_hash::add_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return add("<missing " + file.string() + ">");
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return add(content);
+  try {
+    return add(read_file(file));  // close-on-exec
+  } catch (const std::runtime_error&) {
+    return add("<missing " + file.string() + ">");
+  }
 }
 
-content_hash& content_hash::add_tree(const fs::path& root) {
+std::vector<fs::path> regular_files_under(const fs::path& root) {
   std::vector<fs::path> files;
   std::error_code error;
   for (auto it = fs::recursive_directory_iterator(root, error); !error && it != fs::recursive_directory_iterator();
@@ -37,6 +40,11 @@ content_hash& content_hash::add_tree(const fs::path& root) {
     if (it->is_regular_file()) files.push_back(fs::relative(it->path(), root));
   }
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+content_hash& content_hash::add_tree(const fs::path& root) {
+  const std::vector<fs::path> files = regular_files_under(root);
   add("tree " + root.filename().string());
   for (const fs::path& file : files) {
     add(file.generic_string());

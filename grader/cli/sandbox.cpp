@@ -101,14 +101,32 @@ void kill_all_of(int uid) {
   }
 }
 
-void chown_tree(const fs::path& root, int uid) {
-  ::lchown(root.c_str(), uid_t(uid), gid_t(uid));
+// `change` on root and everything under it, never through a link.
+template <typename F>
+void for_tree(const fs::path& root, F change) {
+  change(root);
   std::error_code error;
   if (!fs::is_directory(fs::symlink_status(root, error))) return;
   for (auto it = fs::recursive_directory_iterator(root, error); !error && it != fs::recursive_directory_iterator();
        it.increment(error)) {
-    ::lchown(it->path().c_str(), uid_t(uid), gid_t(uid));
+    change(it->path());
   }
+}
+
+void chown_tree(const fs::path& root, int uid) {
+  for_tree(root, [uid](const fs::path& path) { ::lchown(path.c_str(), uid_t(uid), gid_t(uid)); });
+}
+
+// After a run: what was handed to the run's user goes back to the grader's own, and nothing in it
+// stays writable by others (group, world) or set-id, so no later run under that user can change
+// it (a reference output in the cache, a driver). Links are changed, never followed.
+void hand_back(const fs::path& root) {
+  for_tree(root, [](const fs::path& path) {
+    struct stat st;
+    if (::lstat(path.c_str(), &st) != 0) return;
+    ::lchown(path.c_str(), ::geteuid(), ::getegid());
+    if (!S_ISLNK(st.st_mode)) ::chmod(path.c_str(), st.st_mode & 0755);
+  });
 }
 
 bool contains(const std::string& text, const char* what) { return text.find(what) != std::string::npos; }
@@ -142,7 +160,7 @@ std::string& probe_note() {
 sandbox_mode probe() {
   if (const char* forced = std::getenv("GRADER_SANDBOX")) {
     if (std::string(forced) == "rlimits" || std::string(forced) == "rlimits-no-landlock") {
-      probe_note() = "the rlimits mode was asked for ($GRADER_SANDBOX=rlimits)";
+      probe_note() = "the rlimits mode was asked for ($GRADER_SANDBOX=" + std::string(forced) + ")";
       return sandbox_mode::rlimits;
     }
   }
@@ -284,6 +302,12 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
     if (run_uid >= 0) kill_all_of(run_uid);
     std::error_code ignored;
     fs::remove_all(private_tmp, ignored);
+  }
+  if (run_uid >= 0) {  // its processes are gone (bubblewrap's pid namespace, or kill_all_of)
+    for (const sandbox_mount& m : request.mounts) {
+      if (m.writable) hand_back(m.host);
+    }
+    if (!request.fd_folder.empty()) hand_back(request.fd_folder);
   }
 
   if (fd_folder >= 0) ::close(fd_folder);
