@@ -210,8 +210,11 @@ build_step link_program(const toolchain& tools, const std::vector<fs::path>& obj
   request.mounts.push_back(out);
   request.argv = {tools.compiler};
   request.argv.insert(request.argv.end(), tools.link_options.begin(), tools.link_options.end());
+  // -s: no symbol table in the program, so that student code cannot look up the reference's
+  // functions of a later task (linked for the tasks a test does not name) by reading its own
+  // /proc/self/exe.
   request.argv.insert(request.argv.end(),
-                      {"-Wl,--as-needed", "-o", box.visible(out) + "/" + output.filename().string()});
+                      {"-Wl,--as-needed", "-s", "-o", box.visible(out) + "/" + output.filename().string()});
   request.argv.insert(request.argv.end(), inputs.begin(), inputs.end());
   request.argv.push_back(archive);
   for (const std::string& library : tools.libraries) {

@@ -58,7 +58,7 @@ build_step compile_pch(const toolchain& tools, const kit_headers& headers, const
 std::set<std::string> headers_read(const toolchain& tools, const kit_headers& headers,
                                    const std::filesystem::path& source);
 
-// objects + the framework archive + its libraries -> output, in the sandbox.
+// objects + the framework archive + its libraries -> output, in the sandbox; stripped of its symbol table.
 build_step link_program(const toolchain& tools, const std::vector<std::filesystem::path>& objects,
                         const std::filesystem::path& output, const sandbox& box);
 

@@ -271,6 +271,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   // Each compile gets its own writable folder: one file's compile cannot touch another's object.
   const auto object_dir = [&](const std::string& file) { return objects / file; };
   std::vector<object_symbols> symbols(files.size());
+  std::vector<std::string> symbols_unread(files.size());  // why a file's symbols could not be read
   // The longest compiles first (the largest files), so that the last one does not start late.
   std::vector<size_t> by_size(files.size());
   for (size_t i = 0; i < files.size(); ++i) by_size[i] = i;
@@ -285,12 +286,23 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
     make_folder(object_dir(files[i]));
     compiled[i] =
         compile_student(context.tools, context.reference.headers, staging, files[i], object_dir(files[i]), box);
-    if (compiled[i].ok) symbols[i] = read_symbols(object_dir(files[i]) / (files[i] + ".o"), box);
+    if (!compiled[i].ok || in_kit) return;  // the kit links the student's files for every task
+    try {
+      symbols[i] = read_symbols(object_dir(files[i]) / (files[i] + ".o"), box);
+    } catch (const std::exception& e) {
+      symbols_unread[i] = e.what();
+    }
   });
   const double compiled_s = seconds_since(start);
   std::map<std::string, const build_step*> compile_of;
   std::map<std::string, const object_symbols*> symbols_of;
-  for (size_t i = 0; i < files.size(); ++i) symbols_of[files[i]] = &symbols[i];
+  std::map<std::string, std::string> symbols_unread_of;
+  for (size_t i = 0; i < files.size(); ++i) {
+    symbols_of[files[i]] = &symbols[i];
+    if (symbols_unread[i].empty()) continue;
+    symbols_unread_of[files[i]] = symbols_unread[i];
+    result.build_log += "The grader could not read the symbol table of " + files[i] + ": " + symbols_unread[i] + "\n";
+  }
   bool build_ok = true;
   for (size_t i = 0; i < files.size(); ++i) {
     compile_of[files[i]] = &compiled[i];
@@ -354,14 +366,18 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
     std::vector<std::string> files;            // named by its tests: the student's
     std::map<std::string, bool> own_siblings;  // other task files from the submission (true) or the stub (false)
     std::string note;                          // why, for the feedback
+    std::string unlinkable;                    // why it was not linked (a symbol table that could not be read)
     fs::path binary;
     build_step linked;
     bool compiled = true;
   };
   // A task file a test does not name comes from the reference, except when a student file of the
-  // variant calls into it and it is not upstream of that file (an earlier task of the assignment,
-  // or another assignment's): then the student's own file is linked (the stub when it does not
-  // compile). So calling the reference's rasterize_triangle_msaa from rasterize_triangle earns nothing.
+  // variant names one of its symbols and it is not upstream of that file (an earlier task of the
+  // assignment, or another assignment's): then the student's own file is linked (the stub when it
+  // does not compile). Any name counts, whatever its binding: a call, a weak declaration, an asm
+  // reference, a weak copy of the function (symbols.h). So calling the reference's
+  // rasterize_triangle_msaa from rasterize_triangle earns nothing. A student file whose symbol
+  // table could not be read in full is not linked at all: its variant's tests fail, saying why.
   const auto index_of = [&](const std::string& file) {
     for (size_t k = 0; k < assignment.tasks.size(); ++k) {
       if (assignment.tasks[k].file == file) return k;
@@ -372,6 +388,12 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
     std::vector<std::string> student_side = v.files;
     for (size_t k = 0; k < student_side.size(); ++k) {
       const std::string caller = student_side[k];
+      const auto unread = symbols_unread_of.find(caller);
+      if (unread != symbols_unread_of.end()) {
+        v.unlinkable = "The grader could not read the symbol table of your " + caller + " (" + unread->second +
+                       "), so it cannot tell which task files it calls into, and this test could not run.\n";
+        return;
+      }
       const object_symbols& calls = *symbols_of.at(caller);
       for (const task_file& task : assignment.tasks) {
         if (index_of(task.file) <= index_of(caller)) continue;  // upstream (or itself): the reference's is fair
@@ -380,7 +402,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
         const auto defined = context.reference.task_symbols.find(assignment.name + "/" + task.file);
         if (defined == context.reference.task_symbols.end()) continue;
         bool uses = false;
-        for (const std::string& symbol : calls.undefined) uses = uses || defined->second.count(symbol) > 0;
+        for (const std::string& symbol : defined->second) uses = uses || calls.named.count(symbol) > 0;
         if (!uses) continue;
         const auto compiled_it = compile_of.find(task.file);
         const bool usable = compiled_it != compile_of.end() && compiled_it->second->ok;
@@ -410,7 +432,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   }
   parallel_for(variants.size(), jobs, [&](size_t i) {
     variant& v = variants[i];
-    if (!v.compiled) return;
+    if (!v.compiled || !v.unlinkable.empty()) return;
     if (v.files.empty() && !in_kit) {
       v.binary = context.reference.driver;
       v.linked.ok = true;
@@ -440,7 +462,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
     v.linked = link_program(context.tools, inputs, v.binary, box);
   });
   for (const variant& v : variants) {
-    if (v.compiled && !v.linked.ok) {
+    if (v.compiled && v.unlinkable.empty() && !v.linked.ok) {
       build_ok = false;
       result.build_log += "The driver does not link with " + join(v.files, ", ") + ":\n" + v.linked.log;
     }
@@ -475,6 +497,10 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
                "grader links the reference's), and one of them does not compile.\n" + kit_link_failures;
       }
       result.tests[i] = failed(t.spec, text);
+      continue;
+    }
+    if (!v.unlinkable.empty()) {
+      result.tests[i] = failed(t.spec, v.unlinkable);
       continue;
     }
     if (!v.linked.ok) {

@@ -1,9 +1,8 @@
 #pragma once
 
-// The global symbols an object file defines and the ones it needs (readelf --syms, read as nm -P -g
-// would list them, and 25 times faster to start than nm on the course's machine), so that a variant
-// can tell whether a student's task file calls another task's function. Weak symbols (inline
-// functions and templates from headers, defined in every object that uses them) count as neither.
+// The symbols an object file defines and the names it mentions (readelf --syms, 25 times faster
+// to start than nm on the course's machine), so that a variant can tell whether a student's task
+// file reaches another task's function.
 
 #include <filesystem>
 #include <set>
@@ -14,12 +13,18 @@
 namespace grader {
 
 struct object_symbols {
-  std::set<std::string> defined;    // strong global definitions
-  std::set<std::string> undefined;  // references to other objects
+  // Strong global definitions (not weak: inline functions and templates from headers are defined
+  // weakly in every object that uses them; not an ifunc, absolute or common symbol).
+  std::set<std::string> defined;
+  // Every name in its symbol table, whatever its binding (global, weak, local) and whether it is
+  // defined or not: a call, a weak declaration, an asm reference and a weak copy all name it. A
+  // versioned name ("f@V", "f@@V") is also listed without its version.
+  std::set<std::string> named;
 };
 
-// readelf runs in the sandbox: the object may be a student's. Throws std::runtime_error when it
-// cannot run at all; an object it cannot read gives empty sets.
+// readelf runs in the sandbox: the object may be a student's. Throws std::runtime_error, saying
+// why, when readelf cannot run or fails, or when its listing is cut short (longer than the 8 MiB
+// read, or fewer symbols than the table says it holds): a listing read in part could hide a name.
 object_symbols read_symbols(const std::filesystem::path& object, const sandbox& box);
 
 }  // namespace grader
