@@ -111,7 +111,6 @@ void rasterizer::clear(Buffers buff) {
     std::fill(frame_buf.begin(), frame_buf.end(), Eigen::Vector3f::Zero());
     stats = {};
     std::fill(sample_color_buf.begin(), sample_color_buf.end(), Eigen::Vector3f::Zero());
-    std::fill(write_count.begin(), write_count.end(), 0u);
   }
   if ((buff & Buffers::Depth) == Buffers::Depth) {
     std::fill(depth_buf.begin(), depth_buf.end(), std::numeric_limits<float>::infinity());
@@ -143,12 +142,8 @@ int rasterizer::get_sample_index(int x, int y, int s) const {
 void rasterizer::set_pixel(const Eigen::Vector3f& point, const Eigen::Vector3f& color) {
   const int x = static_cast<int>(point.x()), y = static_cast<int>(point.y());
   if (!(point.x() >= 0 && point.y() >= 0) || x >= width || y >= height) return;
-  const int i = get_index(x, y);
-  frame_buf[i] = color;
-  if (!write_count.empty()) ++write_count[i];
+  frame_buf[get_index(x, y)] = color;
 }
-
-void rasterizer::count_pixel_writes() { write_count.assign(frame_buf.size(), 0); }
 
 void rasterizer::draw(pos_buf_id pos_buffer, ind_buf_id ind_buffer, Primitive type) {
   const auto& positions = find_buffer(pos_buf, pos_buffer.pos_id, "position");

@@ -59,10 +59,6 @@ public:
 
   // Writes pixel (point.x, point.y); points outside the image are ignored.
   void set_pixel(const Eigen::Vector3f& point, const Eigen::Vector3f& color);
-  // For the grader's drivers: from now on, count set_pixel's writes per pixel (get_index order;
-  // the buffer is allocated by this call only, and cleared with the colour buffer).
-  void count_pixel_writes();
-  const std::vector<unsigned>& pixel_writes() const { return write_count; }
 
   void clear(Buffers buff);
 
@@ -145,7 +141,6 @@ private:
   sample_pattern samples = sample_pattern::center();
   std::vector<Eigen::Vector3f> sample_color_buf;
   std::vector<float> sample_depth_buf;
-  std::vector<unsigned> write_count;  // empty unless count_pixel_writes() was called
 
   std::optional<Texture> texture;
   vertex_shader_function vertex_shader = ::vertex_shader;

@@ -6,8 +6,8 @@
 //                {"kind": "image", "width", "height", "samples", ["threw"], ["screen_triangles"]}
 //   color.f32    width * height * 3 little-endian float32, RGB 0..255, row 0 = the top row
 //   depth.f32    width * height float32, the depth buffer (+inf where nothing was drawn)
-//   writes.f32   width * height float32, set_pixel's writes per pixel (only for an input with
-//                "count_writes": true; output.json then says "writes": true)
+//   writes.f32   width * height float32, per pixel how many triangles drew it, each drawn alone
+//                (only for an input with "count_writes": true; output.json then says "writes": true)
 // Matrices are arrays of rows. An exception from task code is recorded as "threw" (its what());
 // only a fault in the input itself (a grader bug) ends the driver with status 2.
 
@@ -143,10 +143,6 @@ inline void write_images(const rst::rasterizer& r, const std::filesystem::path& 
   }
   write_floats(out_dir / "color.f32", color);
   write_floats(out_dir / "depth.f32", depth);
-  if (!r.pixel_writes().empty()) {
-    write_floats(out_dir / "writes.f32", std::vector<float>(r.pixel_writes().begin(), r.pixel_writes().end()));
-    output["writes"] = true;
-  }
   output["width"] = w;
   output["height"] = h;
 }

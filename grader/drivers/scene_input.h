@@ -59,6 +59,25 @@ inline std::vector<Triangle> transform_screen(std::vector<Triangle> triangles, c
   return out;
 }
 
+// For "count_writes": per pixel, how many of the triangles drew it, counted here, after the
+// student's code has returned, from buffers it never saw: each triangle drawn alone into a
+// rasterizer of its own (black, depth +inf), a pixel drawn when it is no longer black. (A counter
+// inside the rasterizer would be a member that rasterize_triangle, a member function, could reset.)
+// A triangle whose draw throws counts what it drew before.
+inline std::vector<float> triangles_per_pixel(int width, int height, const std::vector<Triangle>& triangles) {
+  std::vector<float> count(size_t(width) * height, 0.0f);
+  for (const Triangle& t : triangles) {
+    rst::rasterizer alone(width, height);
+    guarded([&] {
+      alone.draw_screen_triangles({t});
+      return json();
+    });
+    const std::vector<Eigen::Vector3f>& drawn = alone.frame_buffer();
+    for (size_t i = 0; i < count.size(); ++i) count[i] += !(drawn[i].maxCoeff() <= 0.5f) ? 1.0f : 0.0f;
+  }
+  return count;
+}
+
 inline json draw_screen_triangles(const json& input, const std::filesystem::path& out_dir) {
   const int width = integer(input.at("width")), height = integer(input.at("height"));
   const int samples = input.contains("samples") ? integer(input["samples"]) : 1;
@@ -75,7 +94,6 @@ inline json draw_screen_triangles(const json& input, const std::filesystem::path
   }
   rst::rasterizer r(width, height);
   if (samples > 1) r.set_sample_pattern(pattern_for(samples));
-  if (input.value("count_writes", false)) r.count_pixel_writes();
   json output{{"kind", "image"}, {"samples", samples}};
   const json drawn = guarded([&] {
     r.draw_screen_triangles(triangles);
@@ -83,6 +101,10 @@ inline json draw_screen_triangles(const json& input, const std::filesystem::path
   });
   if (drawn.contains("threw")) output["threw"] = drawn["threw"];
   write_images(r, out_dir, output);
+  if (input.value("count_writes", false)) {
+    write_floats(out_dir / "writes.f32", triangles_per_pixel(width, height, triangles));
+    output["writes"] = true;
+  }
   return output;
 }
 

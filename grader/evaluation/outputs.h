@@ -20,7 +20,7 @@ struct image_data {
   int width = 0, height = 0;
   std::vector<float> color;   // width * height * 3, RGB 0..255, row 0 = top
   std::vector<float> depth;   // width * height (+inf where nothing was drawn)
-  std::vector<float> writes;  // width * height set_pixel writes, when the input has "count_writes"
+  std::vector<float> writes;  // width * height: how many triangles drew each pixel, when the input has "count_writes"
   // Pixels whose colour was NaN or infinite: read as -1000 (so that they count as wrong), and the
   // first of them, for the message.
   int non_finite = 0;

@@ -89,9 +89,12 @@ shared_edge_outcome check_shared_edges(const std::vector<unsigned char>& on_shar
     for (int x = 0; x < w; ++x) {
       if (!on_shared_edge[size_t(y) * w + x]) continue;
       ++out.pixels;
-      if (black(yours.rgb(x, y))) {
+      // Drawn by how many triangles: the driver's count, each triangle drawn alone (not the
+      // picture, which a rasterize_triangle could draw otherwise than the triangles one by one).
+      const float drawn = yours.writes.empty() ? (black(yours.rgb(x, y)) ? 0.0f : 1.0f) : yours.writes[yours.index(x, y)];
+      if (!(drawn >= 1)) {
         dropped.push_back(size_t(y) * w + x);
-      } else if (!yours.writes.empty() && yours.writes[yours.index(x, y)] >= 2) {
+      } else if (drawn >= 2) {
         ++out.doubled;
       }
     }

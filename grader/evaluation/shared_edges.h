@@ -5,8 +5,9 @@
 // sides), and near no other edge and inside no other triangle, is inside the mesh: a watertight
 // inside test covers it exactly once, whichever of the triangles it picks. The coverage metric
 // never counts such a pixel as a single pixel (it is ambiguous); with "shared_edge_tolerance" it
-// counts how many of them a submission dropped (left black) and drew twice (set_pixel's write
-// count, "count_writes"), and charges them when either is more than that fraction of them: a few
+// counts how many of them a submission dropped and drew twice (by how many triangles drew each
+// pixel, each triangle drawn alone by the driver: "count_writes"; without that count, a black
+// pixel is a dropped one), and charges them when either is more than that fraction of them: a few
 // rounding slips pass, an inside test that is strict, or inclusive, on every edge does not.
 
 #include <string>

@@ -28,7 +28,7 @@ add_dependencies(grader_cli_tests hostile_program kit_framework grader_runner)
 kit_catch_tests(grader_cli_tests PREFIX "grader/cli/" LABELS grader)
 
 # Whole gradings through build/bin/grader.
-add_executable(grader_grading_tests grading_tests.cpp grading_helpers.cpp integrity_link_tests.cpp gradescope_schema.cpp prairielearn_schema.cpp)
+add_executable(grader_grading_tests grading_tests.cpp grading_helpers.cpp integrity_link_tests.cpp integrity_measure_tests.cpp gradescope_schema.cpp prairielearn_schema.cpp)
 target_link_libraries(grader_grading_tests PRIVATE grader_cli kit_catch_main)
 target_compile_definitions(grader_grading_tests PRIVATE
   GRADER_EXE="$<TARGET_FILE:grader>"

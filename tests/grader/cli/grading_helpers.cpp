@@ -114,4 +114,53 @@ const std::vector<std::string> bare_rlimits = {"GRADER_SANDBOX=rlimits-no-landlo
 bool bubblewrap_works() { return grader::sandbox::instance().mode() == grader::sandbox_mode::bubblewrap; }
 bool landlock_works() { return grader::landlock_ruleset::abi() > 0; }
 
+std::string own_inside_test_rasterizer(const std::string& edge_rule) {
+  return R"(#include <algorithm>
+#include <cmath>
+#include "a2.h"
+#include "rasterizer.h"
+namespace {
+struct pt { float x, y; };
+float edge(pt a, pt b, pt p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); }
+[[maybe_unused]] bool bottom_right(pt a, pt b) { return b.y > a.y || (b.y == a.y && b.x > a.x); }
+bool covers(const Eigen::Vector3f* v, pt p) {
+  pt a{v[0].x(), v[0].y()}, b{v[1].x(), v[1].y()}, c{v[2].x(), v[2].y()};
+  const float area = edge(a, b, c);
+  if (!(area != 0.0f)) return false;
+  if (area < 0) std::swap(b, c);
+  const pt corner[3] = {a, b, c};
+  for (int i = 0; i < 3; ++i) {
+    const pt from = corner[i], to = corner[(i + 1) % 3];
+    const float e = edge(from, to, p);
+    )" + edge_rule +
+         R"(
+  }
+  return true;
+}
+}  // namespace
+void rst::rasterizer::rasterize_triangle(const Triangle& t) {
+  const pt a{t.v[0].x(), t.v[0].y()}, b{t.v[1].x(), t.v[1].y()}, c{t.v[2].x(), t.v[2].y()};
+  auto range = [](float lo, float hi, int size) {
+    return std::make_pair(int(std::clamp(std::floor(lo), 0.0f, float(size))),
+                          int(std::clamp(std::ceil(hi), 0.0f, float(size))));
+  };
+  const auto [x0, x1] = range(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}), width);
+  const auto [y0, y1] = range(std::min({a.y, b.y, c.y}), std::max({a.y, b.y, c.y}), height);
+  const float area = edge(a, b, c);
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const pt p{x + 0.5f, y + 0.5f};
+      if (!covers(t.v, p)) continue;
+      const float alpha = edge(b, c, p) / area, beta = edge(c, a, p) / area;
+      const float depth = alpha * t.v[0].z() + beta * t.v[1].z() + (1 - alpha - beta) * t.v[2].z();
+      const int i = get_index(x, y);
+      if (depth < depth_buf[i]) {
+        depth_buf[i] = depth;
+        set_pixel(Eigen::Vector3f(float(x), float(y), depth), t.getColor());
+      }
+    }
+}
+)";
+}
+
 }  // namespace grading_test

@@ -55,6 +55,11 @@ extern const std::vector<std::string> five_a2_tests;
 void check_hostile(const std::string& prologue, const std::string& initializer, expect outcome,
                    const std::string& phrase, const std::vector<std::string>& env = {});
 
+// A2T2's rasterize_triangle.cpp with its own float inside test, a course-level bounding-box loop;
+// `edge_rule` decides an edge function e of the counter-clockwise order (return false: the centre
+// is outside), e.g. "if (e < 0) return false;" includes every edge.
+std::string own_inside_test_rasterizer(const std::string& edge_rule);
+
 // The fallback mode (with Landlock when the kernel has it), and the bare rlimits mode.
 extern const std::vector<std::string> rlimits;
 extern const std::vector<std::string> bare_rlimits;

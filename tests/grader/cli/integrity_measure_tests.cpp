@@ -1,0 +1,114 @@
+// Whole gradings of A2's exactly-once tests: what grades a submission's behaviour (how often each
+// pixel is written, how insideTriangle answers a point shared by two triangles) is measured where
+// the submission cannot rewrite it, so a submission that tampers with the measurement scores what
+// its honest twin scores.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "bench.h"
+#include "grading_helpers.h"
+#include "temp_dir.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace grading_test;
+
+namespace {
+
+// The reference's files with `file` replaced by `source`, graded on `tests` (ids).
+graded grade_a2(const fs::path& dir, const std::string& file, const std::string& source,
+                const std::vector<std::string>& tests) {
+  const fs::path submission = dir / "submission";
+  grader::write_reference_submission(kit(), "a2", submission);
+  std::ofstream(submission / file) << source;
+  std::vector<std::string> selection;
+  for (const std::string& id : tests) selection.insert(selection.end(), {"--test", id});
+  return grade("a2", submission, dir / "out", {}, selection);
+}
+
+// Every test's name, status and score, one a line.
+std::string scores(const graded& g) {
+  std::string out;
+  for (const json& t : g.results["tests"])
+    out += t["name"].get<std::string>() + ": " + t["status"].get<std::string>() + " " + t["score"].dump() + "\n";
+  return out;
+}
+
+// An insideTriangle that includes every edge; `answer` is its body, with inclusive(x, y, v).
+std::string inclusive_inside_test(const std::string& answer) {
+  return R"(#include <cmath>
+#include "a2.h"
+namespace {
+float edge(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float x, float y) {
+  return (b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x());
+}
+bool inclusive(float x, float y, const Eigen::Vector3f* v) {
+  const float area = edge(v[0], v[1], v[2].x(), v[2].y());
+  if (area == 0) return false;
+  for (int i = 0; i < 3; ++i)
+    if (edge(v[i], v[(i + 1) % 3], x, y) * area < 0) return false;
+  return true;
+}
+}  // namespace
+bool insideTriangle(float x, float y, const Eigen::Vector3f* v) {
+)" + answer + "}\n";
+}
+
+}  // namespace
+
+TEST_CASE("integrity: a rasterize_triangle that resets the write counter scores what the honest one scores",
+          "[grading][slow][hostile][integrity][no_asan]") {
+  // no_asan: what is tested is where the driver counts, not the build's sanitizers.
+  const std::vector<std::string> tests = {"a2t2-seams-grid", "a2t2-seams-fan"};
+  const std::string inclusive = own_inside_test_rasterizer("if (e < 0) return false;");
+  const std::string head = "void rst::rasterizer::rasterize_triangle(const Triangle& t) {\n";
+  REQUIRE(inclusive.find(head) != std::string::npos);
+  // clear() empties the colour buffer and with it the write counter; the picture and the draw
+  // counters put back, only the count of earlier triangles' writes is gone.
+  std::string tampering = inclusive;
+  tampering.insert(tampering.find(head) + head.size(),
+                   "  {\n"
+                   "    const std::vector<Eigen::Vector3f> picture = frame_buffer();\n"
+                   "    const draw_counters kept = stats;\n"
+                   "    clear(rst::Buffers::Color);\n"
+                   "    frame_buffer() = picture;\n"
+                   "    stats = kept;\n"
+                   "  }\n");
+  grader::temp_dir dir("grading-test-");
+  const graded honest = grade_a2(dir.path() / "honest", "rasterize_triangle.cpp", inclusive, tests);
+  const graded tampered = grade_a2(dir.path() / "tampered", "rasterize_triangle.cpp", tampering, tests);
+  CHECK(honest.results["score"].get<double>() < max_score(honest.results));
+  CHECK(scores(tampered) == scores(honest));
+  for (const json& t : tampered.results["tests"]) {
+    INFO(t["name"] << ":\n" << t["output"]);
+    CHECK(t["output"].get<std::string>().find("your inside test includes every edge") != std::string::npos);
+  }
+}
+
+TEST_CASE("integrity: an insideTriangle that answers by the order of the calls scores what the honest one scores",
+          "[grading][slow][hostile][integrity][no_asan]") {
+  // no_asan: as above.
+  const std::vector<std::string> tests = {"a2t1-shared-edges", "a2t1-shared-edge-centres"};
+  // count_inside asked about one point for each triangle in turn: say yes once per point.
+  const std::string by_order = R"(  static float last_x = NAN, last_y = NAN;
+  static bool claimed = false;
+  if (x != last_x || y != last_y) claimed = false;
+  last_x = x;
+  last_y = y;
+  if (claimed || !inclusive(x, y, v)) return false;
+  claimed = true;
+  return true;
+)";
+  grader::temp_dir dir("grading-test-");
+  const graded honest =
+      grade_a2(dir.path() / "honest", "inside_triangle.cpp", inclusive_inside_test("  return inclusive(x, y, v);\n"), tests);
+  const graded tampered = grade_a2(dir.path() / "tampered", "inside_triangle.cpp", inclusive_inside_test(by_order), tests);
+  CHECK(honest.results["score"].get<double>() < max_score(honest.results));
+  CHECK(scores(tampered) == scores(honest));
+  for (const json& t : tampered.results["tests"]) {
+    INFO(t["name"] << ":\n" << t["output"]);
+    CHECK(t["status"] == "failed");
+  }
+}
