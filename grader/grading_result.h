@@ -29,6 +29,7 @@ struct grading_result {
   std::string unreadable;                  // why the submission could not be read (empty when it was)
   bool build_ok = false;
   std::string sandbox;                     // "bubblewrap" or "rlimits"
+  std::string sandbox_limits;              // what bounds a test's processes together: "cgroup v2", "cgroup v1", "rlimits only"
   double execution_time = 0;               // seconds, the whole grading
   std::vector<test_result> tests;
 };

@@ -9,6 +9,7 @@ add_library(grader_cli STATIC
   atomic_file.cpp
   batch.cpp
   batch_plan.cpp
+  cgroup.cpp
   bench.cpp
   compile.cpp
   content_hash.cpp

@@ -31,6 +31,33 @@ std::string lower(std::string text) {
   return text;
 }
 
+// Valid UTF-8: each byte that is not part of a well-formed character becomes "%XX" (its value in
+// hex), so that a name maps to the same text every time.
+std::string valid_utf8(const std::string& name) {
+  std::string text;
+  for (size_t i = 0; i < name.size();) {
+    const unsigned char c = static_cast<unsigned char>(name[i]);
+    size_t length = c < 0x80 ? 1 : c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    for (size_t k = 1; k < length; ++k) {
+      const unsigned char next = i + k < name.size() ? static_cast<unsigned char>(name[i + k]) : 0;
+      // The continuation bytes; no overlong forms, surrogates or code points above U+10FFFF.
+      const unsigned char low = k == 1 && c == 0xE0 ? 0xA0 : k == 1 && c == 0xF0 ? 0x90 : 0x80;
+      const unsigned char high = k == 1 && c == 0xED ? 0x9F : k == 1 && c == 0xF4 ? 0x8F : 0xBF;
+      if (next < low || next > high) length = 0;
+    }
+    if (length == 0) {
+      char escaped[4];
+      std::snprintf(escaped, sizeof(escaped), "%%%02X", c);
+      text += escaped;
+      ++i;
+    } else {
+      text.append(name, i, length);
+      i += length;
+    }
+  }
+  return text;
+}
+
 }  // namespace
 
 std::vector<batch_entry> list_submissions(const fs::path& folder) {
@@ -45,10 +72,12 @@ std::vector<batch_entry> list_submissions(const fs::path& folder) {
   }
   std::sort(paths.begin(), paths.end());
   std::vector<batch_entry> entries;
-  std::set<std::string> used;
+  // The batch's own files in <out> are no submission's name: such a submission gets another.
+  std::set<std::string> used = {"gradebook.csv"};
   for (const fs::path& p : paths) {
-    std::string name = lower(p.extension().string()) == ".zip" ? p.stem().string() : p.filename().string();
-    if (used.count(name)) name = p.filename().string();
+    std::string name =
+        valid_utf8(lower(p.extension().string()) == ".zip" ? p.stem().string() : p.filename().string());
+    if (used.count(name)) name = valid_utf8(p.filename().string());
     while (used.count(name)) name += "_";
     used.insert(name);
     entries.push_back({p, name});

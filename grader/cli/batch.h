@@ -31,7 +31,9 @@ struct batch_entry {
   std::string name;            // its results folder under out
 };
 
-// The submissions in `folder`, sorted, with unique names (a .zip without its extension).
+// The submissions in `folder`, sorted, with unique names: a .zip without its extension, in valid
+// UTF-8 (each stray byte as "%XX"); a name the batch's own files have (gradebook.csv) or one
+// already taken is the file's whole name, then with "_" appended until it is free.
 std::vector<batch_entry> list_submissions(const std::filesystem::path& folder);
 
 // Returns the exit status: 0 when every submission was graded, 3 when the grader failed on some.

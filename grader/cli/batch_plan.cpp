@@ -4,13 +4,13 @@ namespace grader {
 
 using nlohmann::json;
 
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(process_limits, wall_s, cpu_s, address_space, file_size, processes, capture_bytes,
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(process_limits, wall_s, cpu_s, address_space, file_size, processes, memory, capture_bytes,
                                    output_kill_bytes)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(batch_test, name, limits, env)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(batch_plan, argv, input, out, scratch, tests)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(batch_plan, argv, input, out, scratch, memory_events, tests)
 // Without out and err, which are files of their own.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(process_result, started, start_error, exited, exit_code, signal, wall_timeout,
-                                   output_flood, out_bytes, err_bytes, wall_s, cpu_s, max_rss_kb)
+                                   output_flood, memory_killed, out_bytes, err_bytes, wall_s, cpu_s, max_rss_kb)
 
 json plan_json(const batch_plan& plan) { return plan; }
 

@@ -3,7 +3,8 @@
 // What the grader and its runner (grader/cli/runner.cpp) exchange through a batch's folder,
 // which the runner reaches as its fd 3 and no test can reach at all:
 //   plan.json              {"argv": [...], "input": "/job/input.json", "out": "/job/out",
-//                           "scratch": ["/job", "/tmp"], "tests": [{"name", "limits", "env"}]}
+//                           "scratch": ["/job", "/tmp"], "memory_events": "/run/memory.events",
+//                           "tests": [{"name", "limits", "env"}]}
 //   <name>/input.json      a test's input, copied to "input" for its run
 //   <name>/out/            its outputs, copied from "out" once its processes are gone
 //   <name>/stdout, stderr  what it printed (as much as was captured)
@@ -27,6 +28,7 @@ struct batch_plan {
   std::vector<std::string> argv;
   std::string input, out;            // where a test's input and output folder are, for its run
   std::vector<std::string> scratch;  // writable folders, emptied after each test
+  std::string memory_events;         // the sandbox cgroup's memory-kill count (cgroup.h), when readable
   std::vector<batch_test> tests;
 };
 

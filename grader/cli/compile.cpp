@@ -23,6 +23,7 @@ process_limits compiler_limits(bool sanitize) {
   limits.address_space = sanitize ? 0 : 4ull << 30;
   limits.file_size = 512ull << 20;
   limits.processes = 16;
+  limits.memory = 4ull << 30;
   return limits;
 }
 

@@ -4,8 +4,10 @@
 // the grader's runner (runner.cpp), which saves bubblewrap's start (about 20 ms of CPU a run on the
 // course's machine) and leaves each run its own process, limits, outputs and a clean sandbox. The
 // runs the runner did not finish (it stopped, or was stopped), and every run in rlimits mode, are
-// run_driver()'s, one sandbox each; either way a run's outcome is classified by the same code.
-// $GRADER_BATCH=0 runs every one in a sandbox of its own.
+// run in a sandbox of their own, still through the runner (a run that stops the runner there too
+// fails, as "crashed"); in rlimits mode, or without the runner, each is run_driver()'s. Either way
+// a run's outcome is classified by the same code. $GRADER_BATCH=0 runs every one in a sandbox of
+// its own.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -16,6 +18,9 @@
 #include "sandbox.h"
 
 namespace grader {
+
+// The size of a runner's /job, a tmpfs holding a test's input and its output folder.
+constexpr std::uint64_t sandbox_job_bytes = 128ull << 20;
 
 struct batch_job {
   std::string name;  // its job folder, <root>/<name>/ (input.json, out/), as run_driver()'s

@@ -16,6 +16,8 @@ process_limits run_limits(const driver_limits& limits) {
   l.address_space = limits.sanitize ? 0 : 1ull << 30;  // filling 1 GiB takes this machine ~3 s of CPU
   l.file_size = 64ull << 20;
   l.processes = 32;
+  // All its processes together (cgroup.h); the sanitizers' shadow memory needs more.
+  l.memory = limits.sanitize ? 3ull << 30 : 1ull << 30;
   l.capture_bytes = 64 * 1024;
   l.output_kill_bytes = 16ull << 20;
   return l;

@@ -231,6 +231,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   result.assignment = assignment.name;
   result.submission = label;
   result.sandbox = box.mode_name();
+  result.sandbox_limits = sandbox::limits_name();
 
   temp_dir work(work_base, "grade-");
   const fs::path staging = work.path() / "src";

@@ -11,13 +11,13 @@
 namespace grader {
 namespace fs = std::filesystem;
 
-namespace {
-
-}  // namespace
-
 std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
+  // A spreadsheet reads a cell that starts with =, +, - or @ (or a tab or a carriage return,
+  // before one) as a formula: such a cell gets a leading ' and quotes, so it is text (OWASP's
+  // advice on CSV injection).
+  const bool formula = !text.empty() && std::string("=+-@\t\r").find(text[0]) != std::string::npos;
+  if (!formula && text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = formula ? "\"'" : "\"";
   for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
 }

@@ -25,6 +25,8 @@ std::vector<gradebook_row> read_gradebook(const std::filesystem::path& out, cons
 
 std::string gradebook_csv(const std::vector<gradebook_row>& rows, const std::vector<test_spec>& tests);
 
+// A CSV cell: quoted when it must be; text that a spreadsheet would take for a formula (a leading
+// =, +, -, @, tab or carriage return) made text by a leading ' inside the quotes.
 std::string csv_field(const std::string& text);
 
 }  // namespace grader

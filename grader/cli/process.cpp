@@ -47,6 +47,20 @@ void set_limit(int resource, rlim_t soft, rlim_t hard) {
                         int status_fd, int pass_fd, const std::vector<sock_filter>& filter,
                         const std::vector<sock_filter>& state_filter) {
   ::setpgid(0, 0);
+  for (int fd : spec.cgroup_fds) {  // first: all it starts is in the group (and root may still join)
+    if (::write(fd, "0", 1) != 1) {
+      const char message[] = "cgroup:cannot join the run's cgroup";
+      [[maybe_unused]] ssize_t ignored = ::write(status_fd, message, sizeof(message) - 1);
+      ::_exit(127);
+    }
+  }
+  if (spec.oom_first) {
+    const int fd = ::open("/proc/self/oom_score_adj", O_WRONLY | O_CLOEXEC);
+    if (fd >= 0) {
+      [[maybe_unused]] ssize_t ignored = ::write(fd, "1000", 4);
+      ::close(fd);
+    }
+  }
   const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
   if (null_fd >= 0) ::dup2(null_fd, 0);
   ::dup2(out_fd, 1);

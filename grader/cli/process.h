@@ -18,6 +18,9 @@ struct process_limits {
   std::uint64_t address_space = 0;                        // RLIMIT_AS in bytes; 0: none
   std::uint64_t file_size = 0;                            // RLIMIT_FSIZE in bytes; 0: none
   int processes = 0;                                      // RLIMIT_NPROC; 0: none
+  // Every process of a sandboxed run together (its cgroup, cgroup.h): resident memory, tmpfs
+  // pages included, in bytes; 0: none. Where there is no cgroup, only the limits above hold.
+  std::uint64_t memory = 0;
   std::size_t capture_bytes = 64 * 1024;                  // kept of stdout and of stderr, each
   std::uint64_t output_kill_bytes = 16ull * 1024 * 1024;  // stdout + stderr beyond this: killed
 };
@@ -32,6 +35,8 @@ struct process_spec {
   bool no_shared_state = false;  // seccomp: no SysV IPC, message queues or keyrings (they outlive the process)
   const landlock_ruleset* landlock = nullptr;  // applied in the child when set (the start fails if refused)
   int pass_fd = -1;                            // given to the command as its fd 3 (else fds above 2 are closed on exec)
+  std::vector<int> cgroup_fds;                 // cgroup.procs files the child joins before exec (cgroup.h)
+  bool oom_first = false;  // the kernel's out-of-memory killer takes it (and what it starts) before the others
 };
 
 struct process_result {
@@ -42,6 +47,7 @@ struct process_result {
   int signal = 0;                              // the signal that ended it, when it did not exit
   bool wall_timeout = false;                   // killed by us: the wall-clock limit
   bool output_flood = false;                   // killed by us: printed more than output_kill_bytes
+  bool memory_killed = false;                  // a process of it was killed by its cgroup's memory limit
   std::string out, err;                        // the first capture_bytes of each
   std::uint64_t out_bytes = 0, err_bytes = 0;  // how much it printed in all
   double wall_s = 0, cpu_s = 0;

@@ -100,7 +100,8 @@ std::string report_html(const grading_result& result, const assignment_info& ass
   html << "<h1>" << html_escape(result.assignment) << ": " << points_text(score) << " / " << points_text(max) << " points</h1>\n";
   html << "<p>Submission <code>" << html_escape(result.submission) << "</code>, graded in "
        << points_text(std::round(result.execution_time * 10) / 10) << " s; your code ran in a sandbox ("
-       << html_escape(result.sandbox) << " mode).</p>\n";
+       << html_escape(result.sandbox) << " mode"
+       << (result.sandbox_limits.empty() ? "" : "; limits: " + html_escape(result.sandbox_limits)) << ").</p>\n";
   if (!result.missing_files.empty()) {
     html << "<p>Not in your submission, so the untouched stub was graded:";
     for (const std::string& f : result.missing_files) html << " <code>" << html_escape(f) << "</code>";

@@ -59,7 +59,8 @@ std::string submission_summary(const grading_result& result) {
     text += "\n";
   }
   if (!result.build_log.empty()) text += "\n" + result.build_log;
-  text += "\nYour code was compiled and run in a sandbox (" + result.sandbox + " mode).";
+  text += "\nYour code was compiled and run in a sandbox (" + result.sandbox + " mode" +
+          (result.sandbox_limits.empty() ? "" : "; limits: " + result.sandbox_limits) + ").";
   return text;
 }
 

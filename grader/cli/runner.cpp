@@ -22,6 +22,7 @@
 #include <string>
 
 #include "batch_plan.h"
+#include "cgroup.h"
 #include "output_folder.h"
 
 extern char** environ;
@@ -135,6 +136,13 @@ void empty(const scratch_folder& s) {
   }
 }
 
+// The memory kills the sandbox's cgroup has counted so far (0 when there is no cgroup).
+long memory_kills(const std::string& events) {
+  if (events.empty()) return 0;
+  std::ifstream in(events);
+  return grader::oom_kills_in(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -176,8 +184,12 @@ int main(int argc, char** argv) {
       // As in a sandbox of its own, where the test's program is the only process beside init.
       if (spec.limits.processes > 0) spec.limits.processes += grader::processes_of_current_user() - 1;
       spec.no_shared_state = true;
-      const grader::process_result r = grader::run_process(spec);
+      spec.oom_first = true;  // the memory limit kills the test, not the runner
+      const long kills_before = memory_kills(plan.memory_events);
+      grader::process_result r = grader::run_process(spec);
       if (!clear_processes()) fail("processes of " + test.name + " outlived it");
+      // One group for the batch, so the kills while this test ran are this test's.
+      r.memory_killed = memory_kills(plan.memory_events) > kills_before;
       // A test may have replaced its output folder (with a link, say): then nothing of it is kept.
       if (::lstat(plan.out.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
         remove_tree(plan.out);

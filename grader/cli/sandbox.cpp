@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cgroup.h"
 #include "landlock.h"
 
 namespace grader {
@@ -55,16 +56,35 @@ void add_system_folders(std::vector<std::string>& args) {
   args.insert(args.end(), {"--ro-bind-try", "/etc/alternatives", "/etc/alternatives"});
 }
 
+// bubblewrap 0.8's --disable-userns: no user namespace inside the sandbox, in which a command
+// would be root and could mount a tmpfs of its own, of no stated size.
+bool bubblewrap_disables_userns() {
+  static const bool known = [] {
+    process_spec spec;
+    spec.argv = {bwrap_path, "--help"};
+    spec.limits.wall_s = 10;
+    return run_process(spec).out.find("--disable-userns") != std::string::npos;
+  }();
+  return known;
+}
+
 std::vector<std::string> bubblewrap_prefix(const std::vector<sandbox_mount>& mounts, const std::string& cwd,
                                            const std::vector<std::string>& env = {}) {
   std::vector<std::string> args = {bwrap_path,      "--unshare-all", "--die-with-parent",
                                    "--new-session", "--hostname",    "sandbox"};
+  if (bubblewrap_disables_userns()) args.insert(args.end(), {"--unshare-user", "--disable-userns"});
   add_system_folders(args);
-  args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev", "--size", std::to_string(64 << 20), "--tmpfs", "/tmp"});
+  args.insert(args.end(),
+              {"--proc", "/proc", "--dev", "/dev", "--size", std::to_string(sandbox_tmp_bytes), "--tmpfs", "/tmp"});
   for (const sandbox_mount& m : mounts) {
-    args.insert(args.end(), {m.writable ? "--bind" : "--ro-bind", m.host.string(), m.inside});
+    if (m.tmpfs_bytes > 0) {
+      args.insert(args.end(), {"--size", std::to_string(m.tmpfs_bytes), "--tmpfs", m.inside});
+    } else {
+      args.insert(args.end(), {m.writable ? "--bind" : "--ro-bind", m.host.string(), m.inside});
+    }
   }
-  // Writable: /tmp and the writable mounts only (bubblewrap's root and /dev are tmpfs folders).
+  // Writable: /tmp and the writable mounts only (bubblewrap's root and /dev, with /dev/shm, are
+  // tmpfs folders made read-only).
   args.insert(args.end(), {"--remount-ro", "/", "--remount-ro", "/dev"});
   args.insert(args.end(), {"--chdir", cwd.empty() ? "/tmp" : cwd, "--clearenv", "--setenv", "PATH", "/usr/bin:/bin",
                            "--setenv", "HOME", "/tmp", "--setenv", "TMPDIR", "/tmp", "--setenv", "LC_ALL", "C"});
@@ -206,6 +226,8 @@ std::string sandbox::mode_name() const {
   return landlock_ ? "rlimits+landlock" : "rlimits";
 }
 
+std::string sandbox::limits_name() { return run_cgroup::kind_name(); }
+
 std::string sandbox::fallback_reason() {
   instance();
   return probe_note();
@@ -224,11 +246,21 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
     if (fd_folder < 0) throw std::runtime_error("cannot open " + request.fd_folder.string());
     spec.pass_fd = fd_folder;
   }
+  // One group for all the run's processes: their memory and number together (cgroup.h).
+  std::unique_ptr<run_cgroup> group;
+  std::vector<sandbox_mount> mounts = request.mounts;
+  if (run_cgroup::available() != cgroup_kind::none && (request.limits.memory > 0 || request.limits.processes > 0)) {
+    // Beside the command's processes: bubblewrap's two, and a batch's runner.
+    group = std::make_unique<run_cgroup>(
+        cgroup_limits{request.limits.memory, request.limits.processes > 0 ? request.limits.processes + 4 : 0});
+    spec.cgroup_fds = group->join_fds();
+    if (!request.memory_events_inside.empty()) mounts.push_back({group->memory_events(), request.memory_events_inside});
+  }
   int run_uid = -1;
   fs::path private_tmp;
   std::unique_ptr<landlock_ruleset> ruleset;
   if (mode_ == sandbox_mode::bubblewrap) {
-    spec.argv = bubblewrap_prefix(request.mounts, request.cwd, request.env);
+    spec.argv = bubblewrap_prefix(mounts, request.cwd, request.env);
     if (request.limits.processes > 0 && ::access(prlimit_path, X_OK) == 0) {
       // Inside bubblewrap's user namespace the count is of that namespace's processes only.
       const std::string n = std::to_string(request.limits.processes);
@@ -272,14 +304,18 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
   if (run_uid >= 0) {
     spec.uid = spec.gid = run_uid;
     for (const sandbox_mount& m : request.mounts) {
-      if (m.writable) chown_tree(m.host, run_uid);
+      if (m.writable && m.tmpfs_bytes == 0) chown_tree(m.host, run_uid);
     }
     if (!request.fd_folder.empty()) chown_tree(request.fd_folder, run_uid);
   }
 
   spec.argv.insert(spec.argv.end(), request.argv.begin(), request.argv.end());
 
-  const process_result r = run_process(spec);
+  process_result r = run_process(spec);
+  if (group) {
+    r.memory_killed = group->memory_kills() > 0;
+    group.reset();  // what is left in it is killed
+  }
   if (mode_ == sandbox_mode::rlimits) {
     if (run_uid >= 0) kill_all_of(run_uid);
     std::error_code ignored;
@@ -310,6 +346,9 @@ sandbox_outcome outcome_of(const process_result& r, const process_limits& l, boo
   if (!r.started) {
     o.what = sandbox_outcome::kind::not_started;
     o.detail = r.start_error;
+  } else if (r.memory_killed) {
+    o.what = sandbox_outcome::kind::memory_limit;
+    o.detail = "the limit is " + mib(l.memory) + " of memory for all its processes together";
   } else if (r.wall_timeout) {
     o.what = sandbox_outcome::kind::timed_out;
     o.detail = "the limit is " + seconds(l.wall_s) + " of wall-clock time";

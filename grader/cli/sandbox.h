@@ -6,6 +6,7 @@
 // files reachable) and, when the grader runs as root, a throwaway user id. Both modes apply the
 // same limits and the same seccomp filter on sockets. The mode that ran is recorded in the results.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,7 +21,13 @@ struct sandbox_mount {
   std::filesystem::path host;
   std::string inside;  // absolute path in the sandbox (bubblewrap mode)
   bool writable = false;
+  // > 0: bubblewrap mode only, a fresh writable tmpfs of this many bytes at `inside` instead of
+  // `host` (which is unused): what is written there is bounded, and gone with the sandbox.
+  std::uint64_t tmpfs_bytes = 0;
 };
+
+// The size of the sandbox's /tmp (a tmpfs, in bubblewrap mode).
+constexpr std::uint64_t sandbox_tmp_bytes = 64ull << 20;
 
 struct sandbox_request {
   std::vector<std::string> argv;  // paths in it as returned by sandbox::visible()
@@ -31,6 +38,9 @@ struct sandbox_request {
   // A writable folder the command reaches through its fd 3 only, never by a path (the grader's
   // runner keeps each test's outputs there, out of the later tests' reach: runner.cpp).
   std::filesystem::path fd_folder;
+  // Bubblewrap mode, with a cgroup: where the command finds its cgroup's memory-kill count
+  // (cgroup.h, read-only), for a runner that tells its tests apart (runner.cpp); empty: nowhere.
+  std::string memory_events_inside;
 };
 
 // What happened, classified for the feedback.
@@ -67,6 +77,9 @@ class sandbox {
   bool landlock() const { return landlock_; }
   // "bubblewrap", "rlimits+landlock" or "rlimits"
   std::string mode_name() const;
+  // Which limits bound a run's processes together: "cgroup v2", "cgroup v1" or "rlimits only"
+  // (each process on its own; cgroup.h). The same for every mode.
+  static std::string limits_name();
   // Where the command sees a mounted path: its inside path under bubblewrap, the host path otherwise.
   std::string visible(const sandbox_mount& mount) const;
 

@@ -14,6 +14,7 @@ object_symbols read_symbols(const std::filesystem::path& object, const sandbox& 
   request.limits.cpu_s = 20;
   request.limits.address_space = 1ull << 30;
   request.limits.processes = 4;
+  request.limits.memory = 1ull << 30;
   request.limits.capture_bytes = 8u << 20;
   const sandbox_outcome outcome = box.run(request);
   if (outcome.what == sandbox_outcome::kind::not_started) throw std::runtime_error("readelf " + outcome.describe());

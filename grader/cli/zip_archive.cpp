@@ -42,13 +42,18 @@ std::string size_text(std::uint64_t bytes) {
 }  // namespace
 
 std::vector<zip_entry> read_zip_directory(const fs::path& zip, const zip_limits& limits) {
-  std::ifstream in(zip, std::ios::binary);
-  if (!in) throw submission_error("cannot read the zip file " + zip.filename().string());
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string name = zip.filename().string();
-  if (bytes.size() > limits.total_bytes) {
+  std::error_code error;
+  const std::uintmax_t file_bytes = fs::file_size(zip, error);  // before a byte of it is read
+  if (error) throw submission_error("cannot read the zip file " + name + ": " + error.message());
+  if (file_bytes > limits.total_bytes) {
     throw submission_error(name + " is larger than " + size_text(limits.total_bytes));
   }
+  std::ifstream in(zip, std::ios::binary);
+  if (!in) throw submission_error("cannot read the zip file " + name);
+  std::string bytes(file_bytes, '\0');
+  in.read(bytes.data(), std::streamsize(file_bytes));
+  bytes.resize(size_t(in.gcount()));  // a file that shrank meanwhile is read as it is now
   // The end-of-central-directory record: 22 bytes plus a comment of up to 65535 bytes, at the end.
   if (bytes.size() < 22) throw submission_error(name + " is not a zip file (too short to be one)");
   size_t eocd = std::string::npos;
@@ -125,7 +130,7 @@ std::vector<zip_entry> read_zip_directory(const fs::path& zip, const zip_limits&
 }
 
 void extract_zip(const fs::path& zip, const fs::path& into, const sandbox& box, const zip_limits& limits) {
-  read_zip_directory(zip, limits);
+  const std::vector<zip_entry> entries = read_zip_directory(zip, limits);
   const char* unzip = "/usr/bin/unzip";
   if (::access(unzip, X_OK) != 0) {
     throw std::runtime_error("the grader needs the unzip tool for .zip submissions (Debian package \"unzip\")");
@@ -133,14 +138,30 @@ void extract_zip(const fs::path& zip, const fs::path& into, const sandbox& box, 
   const sandbox_mount archive{fs::absolute(zip), "/in/submission.zip", false};
   const sandbox_mount folder{fs::absolute(into), "/out", true};
   sandbox_request request;
-  request.argv = {unzip, "-qq", "-o", box.visible(archive), "-d", box.visible(folder)};
   request.mounts = {archive, folder};
   request.cwd = folder.inside;
   request.limits.wall_s = 60;
   request.limits.cpu_s = 30;
   request.limits.address_space = 1ull << 30;
+  request.limits.memory = 1ull << 30;
   request.limits.file_size = limits.total_bytes;
   request.limits.processes = 8;
+  // First the real size: every entry unpacked to a pipe, stopped as soon as it is more than the
+  // limit, whatever sizes the directory states. Nothing is written to disk until it is known.
+  request.argv = {unzip, "-p", box.visible(archive)};
+  request.limits.capture_bytes = 4096;
+  request.limits.output_kill_bytes = limits.total_bytes;
+  const sandbox_outcome measured = box.run(request);
+  if (measured.what == sandbox_outcome::kind::output_limit) {
+    std::uint64_t stated = 0;
+    for (const zip_entry& e : entries) stated += e.size;
+    throw submission_error(zip.filename().string() + " unpacks to more than " + size_text(limits.total_bytes) +
+                           ", though its directory states " + std::to_string(stated) +
+                           " bytes (a damaged or forged zip); it was not extracted");
+  }
+  request.argv = {unzip, "-qq", "-o", box.visible(archive), "-d", box.visible(folder)};
+  request.limits.capture_bytes = 64 * 1024;
+  request.limits.output_kill_bytes = 16ull << 20;
   const sandbox_outcome outcome = box.run(request);
   if (outcome.what == sandbox_outcome::kind::not_started) {
     throw std::runtime_error("unzip " + outcome.describe());

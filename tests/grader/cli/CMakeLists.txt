@@ -15,6 +15,7 @@ add_executable(grader_cli_tests
   driver_batch_tests.cpp
   gradescope_schema.cpp
   intake_tests.cpp
+  limits_tests.cpp
   output_tests.cpp
   prairielearn_schema.cpp
   sandbox_tests.cpp
@@ -28,8 +29,10 @@ add_dependencies(grader_cli_tests hostile_program kit_framework grader_runner)
 kit_catch_tests(grader_cli_tests PREFIX "grader/cli/" LABELS grader)
 
 # Whole gradings through build/bin/grader.
-add_executable(grader_grading_tests grading_tests.cpp grading_helpers.cpp gradescope_schema.cpp prairielearn_schema.cpp)
-target_link_libraries(grader_grading_tests PRIVATE grader_cli kit_catch_main)
+add_executable(grader_grading_tests grading_tests.cpp grading_helpers.cpp gradescope_schema.cpp prairielearn_schema.cpp
+  integrity_limits_tests.cpp test_zip.cpp)
+find_package(ZLIB REQUIRED)  # test_zip.cpp
+target_link_libraries(grader_grading_tests PRIVATE grader_cli kit_catch_main ZLIB::ZLIB)
 target_compile_definitions(grader_grading_tests PRIVATE
   GRADER_EXE="$<TARGET_FILE:grader>"
   GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json")

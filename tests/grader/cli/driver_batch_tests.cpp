@@ -33,7 +33,7 @@ std::string without_times(const grader::sandbox_outcome& o) {
 
 }  // namespace
 
-TEST_CASE("batch: a crash, an endless loop, an exit, a replaced output folder or a killed runner: that run alone, as alone",
+TEST_CASE("batch: a crash, an endless loop, an exit, a replaced output folder: that run alone, as alone; a killed runner fails",
           "[batch]") {
   if (!bubblewrap_works()) {
     WARN("bubblewrap does not work here: no batches to test");
@@ -56,6 +56,8 @@ TEST_CASE("batch: a crash, an endless loop, an exit, a replaced output folder or
                 << batched[k].outcome.err);
     // The runner ran each until the run that killed it; the rest ran one sandbox each.
     CHECK(batched[k].in_batch == (k < 11));
+    // A run that kills its runner kills it again in a sandbox of its own, and fails (below).
+    if (k == 11) continue;
     const driver_run alone = grader::run_driver(HOSTILE_PROGRAM, jobs[k].input, dir.path() / "alone" / jobs[k].name,
                                                 jobs[k].limits, sandbox::instance());
     CHECK(without_times(batched[k].outcome) == without_times(alone.outcome));
@@ -74,7 +76,8 @@ TEST_CASE("batch: a crash, an endless loop, an exit, a replaced output folder or
   CHECK(batched[8].outcome.what == kind::output_limit);
   CHECK(batched[10].outcome.ok());
   CHECK(fs::is_empty(dir.path() / "batch" / "10" / "out"));  // the link's target is not copied
-  CHECK(batched[11].outcome.ok());
+  CHECK(batched[11].outcome.what == kind::crashed);
+  CHECK(batched[11].outcome.describe().find("stopped the sandbox's test runner") != std::string::npos);
   // Each run's outputs are in its own folder, and only there.
   for (const auto& [k, file] : std::vector<std::pair<int, std::string>>{
            {0, "first.txt"}, {2, "second.txt"}, {9, "third.txt"}, {12, "last.txt"}}) {

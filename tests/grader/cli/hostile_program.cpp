@@ -10,6 +10,12 @@
 //                                      batch runner's folder); then leaves all of those behind
 //   hostile_program kill-parent        kills its parent (a batch's runner, or a sandbox's init)
 //   hostile_program replace-out        replaces /job/out by a link to /usr
+//   hostile_program hog <n>            <n> processes at once, each allocating and touching 300 MiB;
+//                                      status 0 when all of them finished
+//   hostile_program fill <dir>         writes 16 MiB files into <dir> until a write fails or 512 MiB
+//                                      are written; prints "wrote <MiB> MiB", status 0
+//   hostile_program fill-own <dir>     the same, in a tmpfs of its own mounted on <dir> first (in a
+//                                      user namespace of its own) when it can
 //   hostile_program <input.json> <out> as a driver: the mode and its argument are the input's
 //                                      "args" (driver_batch_tests.cpp)
 #include <arpa/inet.h>
@@ -18,12 +24,15 @@
 #include <mqueue.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sched.h>
 #include <sys/ipc.h>
+#include <sys/mount.h>
 #include <sys/msg.h>
 #include <sys/sem.h>
 #include <sys/shm.h>
 #include <sys/socket.h>
 #include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -189,6 +198,45 @@ int run(const std::string& mode, const char* arg) {
     fs::current_path("/", error);
     fs::remove_all("/job/out", error);
     fs::create_directory_symlink("/usr", "/job/out", error);
+    return 0;
+  }
+  if (mode == "hog") {
+    const int n = std::atoi(arg);
+    for (int i = 0; i < n; ++i) {
+      if (::fork() == 0) {
+        const size_t bytes = size_t(300) << 20;
+        char* block = static_cast<char*>(std::malloc(bytes));
+        if (!block) std::_Exit(1);
+        for (size_t at = 0; at < bytes; at += 4096) block[at] = 1;  // resident, page by page
+        asm volatile("" : : "r"(block) : "memory");
+        ::sleep(2);  // all of them at once
+        std::_Exit(0);
+      }
+    }
+    bool all = true;
+    for (int status; ::wait(&status) > 0;) all = all && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    return all ? 0 : 1;
+  }
+  if (mode == "fill" || mode == "fill-own") {
+    if (mode == "fill-own" && ::unshare(CLONE_NEWUSER | CLONE_NEWNS) == 0) {
+      ::mount("none", arg, "tmpfs", 0, nullptr);
+    }
+    static char block[1 << 20];
+    std::memset(block, 'x', sizeof(block));
+    int mib = 0;
+    for (int file = 0; mib < 512; ++file) {
+      const std::string name = std::string(arg) + "/fill" + std::to_string(file);
+      const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd < 0) break;
+      bool failed = false;
+      for (int k = 0; k < 16 && !failed; ++k) {
+        failed = ::write(fd, block, sizeof(block)) != ssize_t(sizeof(block));
+        if (!failed) ++mib;
+      }
+      ::close(fd);
+      if (failed) break;
+    }
+    std::printf("wrote %d MiB\n", mib);
     return 0;
   }
   std::fprintf(stderr, "hostile_program: unknown mode %s\n", mode.c_str());
