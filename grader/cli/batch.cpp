@@ -37,7 +37,11 @@ std::string valid_utf8(const std::string& name) {
   std::string text;
   for (size_t i = 0; i < name.size();) {
     const unsigned char c = static_cast<unsigned char>(name[i]);
-    size_t length = c < 0x80 ? 1 : c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+    size_t length = c < 0x80                 ? 1
+                    : c >= 0xC2 && c <= 0xDF ? 2
+                    : c >= 0xE0 && c <= 0xEF ? 3
+                    : c >= 0xF0 && c <= 0xF4 ? 4
+                                             : 0;
     for (size_t k = 1; k < length; ++k) {
       const unsigned char next = i + k < name.size() ? static_cast<unsigned char>(name[i + k]) : 0;
       // The continuation bytes; no overlong forms, surrogates or code points above U+10FFFF.
@@ -75,8 +79,7 @@ std::vector<batch_entry> list_submissions(const fs::path& folder) {
   // The batch's own files in <out> are no submission's name: such a submission gets another.
   std::set<std::string> used = {"gradebook.csv"};
   for (const fs::path& p : paths) {
-    std::string name =
-        valid_utf8(lower(p.extension().string()) == ".zip" ? p.stem().string() : p.filename().string());
+    std::string name = valid_utf8(lower(p.extension().string()) == ".zip" ? p.stem().string() : p.filename().string());
     if (used.count(name)) name = valid_utf8(p.filename().string());
     while (used.count(name)) name += "_";
     used.insert(name);

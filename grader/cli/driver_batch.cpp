@@ -24,7 +24,7 @@ namespace {
 // The sandbox of the batch; the runner writes each job's results into <root>/<name>/. Nothing of
 // the host is writable in it: /job (the input, the output folder) and /tmp are tmpfs folders of a
 // stated size, and one cgroup bounds the memory and processes of the runner and the test it runs.
-void run_batch(const fs::path& driver, const fs::path& runner, const fs::path& root,
+sandbox_outcome run_batch(const fs::path& driver, const fs::path& runner, const fs::path& root,
                const std::vector<batch_job>& jobs, const sandbox& box) {
   sandbox_mount job{"", "/job", true};
   job.tmpfs_bytes = sandbox_job_bytes;
@@ -55,7 +55,7 @@ void run_batch(const fs::path& driver, const fs::path& runner, const fs::path& r
   request.cwd = job.inside;
   request.fd_folder = root;
   request.memory_events_inside = plan.memory_events;
-  box.run(request);
+  return box.run(request);
 }
 
 // The jobs whose results the runner wrote in full.
@@ -86,9 +86,12 @@ std::vector<driver_run> run_driver_batch(const fs::path& driver, const fs::path&
   make_folder(root);
   const fs::path runner = runner_program();
   if (box.mode() != sandbox_mode::bubblewrap || runner.empty()) {
-    for (size_t k = 0; k < jobs.size(); ++k) runs[k] = run_driver(driver, jobs[k].input, root / jobs[k].name, jobs[k].limits, box);
+    for (size_t k = 0; k < jobs.size(); ++k) {
+      runs[k] = run_driver(driver, jobs[k].input, root / jobs[k].name, jobs[k].limits, box);
+    }
     return runs;
   }
+  sandbox_outcome last;  // of the last batch
   const auto batch = [&](const std::vector<size_t>& which) {
     std::vector<batch_job> some;
     for (size_t k : which) {
@@ -97,9 +100,10 @@ std::vector<driver_run> run_driver_batch(const fs::path& driver, const fs::path&
       some.push_back(jobs[k]);
     }
     try {
-      run_batch(driver, runner, root, some, box);
-    } catch (const std::exception&) {
-      // nothing was delivered
+      last = run_batch(driver, runner, root, some, box);
+    } catch (const std::exception& e) {
+      last = sandbox_outcome{};  // nothing was delivered
+      last.detail = e.what();
     }
     collect(root, jobs, which, runs, done);
   };
@@ -114,6 +118,10 @@ std::vector<driver_run> run_driver_batch(const fs::path& driver, const fs::path&
     batch({k});
     if (done[k]) {
       runs[k].in_batch = false;
+      continue;
+    }
+    if (last.what == sandbox_outcome::kind::not_started) {
+      runs[k].outcome = last;  // the sandbox did not start: the grader's failure, not the run's
       continue;
     }
     runs[k].outcome.what = sandbox_outcome::kind::crashed;

@@ -13,11 +13,11 @@ namespace grader {
 class landlock_ruleset;
 
 struct process_limits {
-  double wall_s = 0;                                      // 0: none. On expiry the whole process group is killed.
-  double cpu_s = 0;                                       // RLIMIT_CPU (rounded up to whole seconds); 0: none
-  std::uint64_t address_space = 0;                        // RLIMIT_AS in bytes; 0: none
-  std::uint64_t file_size = 0;                            // RLIMIT_FSIZE in bytes; 0: none
-  int processes = 0;                                      // RLIMIT_NPROC; 0: none
+  double wall_s = 0;                // 0: none. On expiry the whole process group is killed.
+  double cpu_s = 0;                 // RLIMIT_CPU (rounded up to whole seconds); 0: none
+  std::uint64_t address_space = 0;  // RLIMIT_AS in bytes; 0: none
+  std::uint64_t file_size = 0;      // RLIMIT_FSIZE in bytes; 0: none
+  int processes = 0;                // RLIMIT_NPROC; 0: none
   // Every process of a sandboxed run together (its cgroup, cgroup.h): resident memory, tmpfs
   // pages included, in bytes; 0: none. Where there is no cgroup, only the limits above hold.
   std::uint64_t memory = 0;

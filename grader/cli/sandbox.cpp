@@ -240,21 +240,27 @@ std::string sandbox::visible(const sandbox_mount& mount) const {
 sandbox_outcome sandbox::run(const sandbox_request& request) const {
   process_spec spec;
   spec.limits = request.limits;
+  // One group for all the run's processes: their memory and number together (cgroup.h).
+  std::unique_ptr<run_cgroup> group;
+  std::vector<sandbox_mount> mounts = request.mounts;
+  if (run_cgroup::available() != cgroup_kind::none && (request.limits.memory > 0 || request.limits.processes > 0)) {
+    try {
+      // Beside the command's processes: bubblewrap's two, and a batch's runner.
+      group = std::make_unique<run_cgroup>(
+          cgroup_limits{request.limits.memory, request.limits.processes > 0 ? request.limits.processes + 4 : 0});
+    } catch (const std::exception& e) {
+      sandbox_outcome o;  // not_started: a grader error, never the student's
+      o.detail = e.what();
+      return o;
+    }
+    spec.cgroup_fds = group->join_fds();
+    if (!request.memory_events_inside.empty()) mounts.push_back({group->memory_events(), request.memory_events_inside});
+  }
   int fd_folder = -1;
   if (!request.fd_folder.empty()) {
     fd_folder = ::open(request.fd_folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd_folder < 0) throw std::runtime_error("cannot open " + request.fd_folder.string());
     spec.pass_fd = fd_folder;
-  }
-  // One group for all the run's processes: their memory and number together (cgroup.h).
-  std::unique_ptr<run_cgroup> group;
-  std::vector<sandbox_mount> mounts = request.mounts;
-  if (run_cgroup::available() != cgroup_kind::none && (request.limits.memory > 0 || request.limits.processes > 0)) {
-    // Beside the command's processes: bubblewrap's two, and a batch's runner.
-    group = std::make_unique<run_cgroup>(
-        cgroup_limits{request.limits.memory, request.limits.processes > 0 ? request.limits.processes + 4 : 0});
-    spec.cgroup_fds = group->join_fds();
-    if (!request.memory_events_inside.empty()) mounts.push_back({group->memory_events(), request.memory_events_inside});
   }
   int run_uid = -1;
   fs::path private_tmp;

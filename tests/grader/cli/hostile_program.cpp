@@ -23,8 +23,8 @@
 #include <linux/keyctl.h>
 #include <mqueue.h>
 #include <netinet/in.h>
-#include <signal.h>
 #include <sched.h>
+#include <signal.h>
 #include <sys/ipc.h>
 #include <sys/mount.h>
 #include <sys/msg.h>
@@ -218,7 +218,13 @@ int run(const std::string& mode, const char* arg) {
     return all ? 0 : 1;
   }
   if (mode == "fill" || mode == "fill-own") {
+    const uid_t uid = ::getuid();
+    const gid_t gid = ::getgid();
     if (mode == "fill-own" && ::unshare(CLONE_NEWUSER | CLONE_NEWNS) == 0) {
+      // root in a namespace of its own, as unshare -r makes it, may mount a tmpfs
+      std::ofstream("/proc/self/setgroups") << "deny";
+      std::ofstream("/proc/self/uid_map") << "0 " << uid << " 1";
+      std::ofstream("/proc/self/gid_map") << "0 " << gid << " 1";
       ::mount("none", arg, "tmpfs", 0, nullptr);
     }
     static char block[1 << 20];

@@ -79,8 +79,14 @@ TEST_CASE("batch: submissions named like the gradebook, like formulas or not in 
           "[grading][slow][batch]") {
   grader::temp_dir dir("batch-test-");
   const fs::path folder = dir.path() / "submissions";
-  const std::vector<std::string> folders = {"=HYPERLINK(\"evil.example\",\"click\")", "+1", "-2", "@x",
-                                            "\tcell", "bad\xff\xfe" "name", "gradebook.csv"};
+  const std::vector<std::string> folders = {"=HYPERLINK(\"evil.example\",\"click\")",
+                                            "+1",
+                                            "-2",
+                                            "@x",
+                                            "\tcell",
+                                            "bad\xff\xfe"
+                                            "name",
+                                            "gradebook.csv"};
   for (const std::string& name : folders) fs::create_directories(folder / name);  // empty: the stubs
   write_test_zip(folder / "gradebook.csv.zip", {{"notes.txt", "nothing here\n"}});
   const fs::path out = dir.path() / "out";

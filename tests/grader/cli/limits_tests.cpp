@@ -54,8 +54,8 @@ TEST_CASE("limits: processes that each allocate and touch memory are stopped as 
     INFO("mode " << box.mode_name());
     grader::temp_dir dir("limits-test-");
     const std::vector<driver_run> runs = grader::run_driver_batch(
-        HOSTILE_PROGRAM, dir.path(), {job("0", {"hog", "6"}), job("1", {"output", "after.txt"}), job("2", {"hog", "2"})},
-        box);
+        HOSTILE_PROGRAM, dir.path(),
+        {job("0", {"hog", "6"}), job("1", {"output", "after.txt"}), job("2", {"hog", "2"})}, box);
     for (const driver_run& run : runs) INFO(run.outcome.describe() << "\n" << run.outcome.err);
     CHECK(runs[0].outcome.what == kind::memory_limit);
     CHECK(runs[0].outcome.describe().find("ran out of memory") != std::string::npos);
@@ -84,11 +84,11 @@ TEST_CASE("limits: what a run writes to /, /tmp, /dev/shm and its output folder 
     CHECK(run.outcome.ok());
     mib.push_back(written_mib(run.outcome));
   }
-  CHECK(mib[0] == 0);                       // read-only
-  CHECK((mib[1] >= 0 && mib[1] <= 64));     // the sandbox's /tmp: 64 MiB
-  CHECK(mib[2] == 0);                       // read-only
-  CHECK((mib[3] >= 0 && mib[3] <= 128));    // /job, with the output folder: 128 MiB
-  CHECK((mib[4] >= 0 && mib[4] <= 64));     // no tmpfs of its own
+  CHECK(mib[0] == 0);                     // read-only
+  CHECK((mib[1] >= 0 && mib[1] <= 64));   // the sandbox's /tmp: 64 MiB
+  CHECK(mib[2] == 0);                     // read-only
+  CHECK((mib[3] >= 0 && mib[3] <= 128));  // /job, with the output folder: 128 MiB
+  CHECK((mib[4] >= 0 && mib[4] <= 64));   // no tmpfs of its own
   std::uintmax_t kept = 0;
   for (const auto& entry : fs::recursive_directory_iterator(dir.path() / "out" / "out")) {
     if (entry.is_regular_file()) kept += entry.file_size();
