@@ -33,7 +33,7 @@ std::string without_times(const grader::sandbox_outcome& o) {
 
 }  // namespace
 
-TEST_CASE("batch: a crash, an endless loop, an exit, a replaced output folder: that run alone, as alone; a killed runner fails",
+TEST_CASE("batch: a crash, an endless loop, an exit, a replaced output folder: that run alone, as alone, and a killed runner fails",
           "[batch]") {
   if (!bubblewrap_works()) {
     WARN("bubblewrap does not work here: no batches to test");
