@@ -140,7 +140,7 @@ for sample in "${samples[@]}"; do
   grade_here "$sample"
   echo "run_autograder: $((SECONDS - start)) s"
   if [[ $as_root -eq 1 ]]; then
-    grep -q 'sandbox (rlimits mode)' "$root/results/results.json" || fail "the grading did not run in the rlimits mode"
+    grep -q 'sandbox (rlimits mode[);]' "$root/results/results.json" || fail "the grading did not run in the rlimits mode"
     closed cat "$root/results/results.json"
     closed touch "$root/results/forged.json"
   fi

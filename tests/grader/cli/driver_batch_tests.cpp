@@ -5,23 +5,19 @@
 #include <filesystem>
 
 #include "atomic_file.h"
+#include "batch_test_support.h"
 #include "driver_batch.h"
 #include "sandbox.h"
 #include "temp_dir.h"
 
 namespace fs = std::filesystem;
-using grader::batch_job;
-using grader::driver_run;
-using grader::sandbox;
-using grader::sandbox_mode;
-using kind = grader::sandbox_outcome::kind;
+using namespace batch_test;
 
 namespace {
 
-bool bubblewrap_works() { return sandbox::instance().mode() == sandbox_mode::bubblewrap; }
 
 batch_job job(const std::string& name, const std::vector<std::string>& args, double time_limit_s = 1) {
-  return {name, nlohmann::json{{"args", args}}, {time_limit_s, false}};
+  return hostile_job(name, args, time_limit_s);
 }
 
 // A sentence without the times in it, which differ from run to run; an endless loop may hit the

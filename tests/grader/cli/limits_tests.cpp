@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "cgroup.h"
+#include "batch_test_support.h"
 #include "driver_batch.h"
 #include "sandbox.h"
 #include "temp_dir.h"
@@ -17,19 +18,14 @@
 #include "zip_archive.h"
 
 namespace fs = std::filesystem;
-using grader::batch_job;
-using grader::driver_run;
-using grader::sandbox;
-using grader::sandbox_mode;
-using kind = grader::sandbox_outcome::kind;
+using namespace batch_test;
 
 namespace {
 
-bool bubblewrap_works() { return sandbox::instance().mode() == sandbox_mode::bubblewrap; }
 bool cgroups_work() { return grader::run_cgroup::available() != grader::cgroup_kind::none; }
 
 batch_job job(const std::string& name, const std::vector<std::string>& args, double time_limit_s = 10) {
-  return {name, nlohmann::json{{"args", args}}, {time_limit_s, false}};
+  return hostile_job(name, args, time_limit_s);
 }
 
 // The MiB that `hostile_program fill` says it wrote.
