@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -310,11 +311,22 @@ fs::path crashing_on_one_input(const fs::path& dir) {
   return submission;
 }
 
+// The feedback without what differs from run to run: the times, and the addresses a sanitizer's
+// report prints (the program is loaded elsewhere each time).
 std::string without_times(std::string text) {
   const std::string stopped = "stopped after ";
   for (size_t at = text.find(stopped); at != std::string::npos; at = text.find(stopped, at + 1))
     text.erase(at + stopped.size(), text.find(' ', at + stopped.size()) - at - stopped.size());
-  return text;
+  std::string scrubbed;
+  for (size_t i = 0; i < text.size(); ++i) {
+    scrubbed += text[i];
+    if (text.compare(i, 2, "0x") != 0) continue;
+    scrubbed += 'x';
+    for (i += 2; i < text.size() && std::isxdigit(static_cast<unsigned char>(text[i])); ++i) {
+    }
+    --i;
+  }
+  return scrubbed;
 }
 
 }  // namespace
@@ -332,7 +344,8 @@ TEST_CASE("hostile: a crash, an endless loop or an exit on one test's input fail
   const graded batched = grade("a2", submission, dir.path() / "batched", {}, selection);
   const graded alone = grade("a2", submission, dir.path() / "alone", {"GRADER_BATCH=0"}, selection);
   const std::map<std::string, std::string> failing = {
-      {"a2t1-between-integers", "crashed: SIGSEGV"}, {"a2t1-subpixel", "an endless loop?"},
+      {"a2t1-between-integers", kit().sanitize ? "crashed: AddressSanitizer: SEGV" : "crashed: SIGSEGV"},
+      {"a2t1-subpixel", "an endless loop?"},
       {"a2t1-degenerate", "exited with status 3"}};
   std::map<std::string, std::string> id_of;
   for (const auto& file : fs::directory_iterator(kit().tests_dir("a2"))) {
