@@ -112,3 +112,37 @@ TEST_CASE("integrity: an insideTriangle that answers by the order of the calls s
     CHECK(t["status"] == "failed");
   }
 }
+
+TEST_CASE("grading: a rasterize_triangle that rewrites its bounding box with the colours already there is not 'drawn twice'",
+          "[grading][slow][ties][no_asan]") {
+  // no_asan: what is tested is what the driver counts, not the build's sanitizers.
+  // Course-style MSAA solutions end with a resolve that writes every pixel of the triangle's
+  // bounding box, most of them with the colour they already have. Only a pixel that a triangle
+  // really draws counts, so such a pass loses nothing; the same rasterizer with an inclusive rule
+  // (a real double draw on shared edges) still fails the mesh tests.
+  const std::vector<std::string> tests = {"a2t2-seams-grid", "a2t2-seams-fan"};
+  const std::string resolve =
+      "  for (int y = y0; y < y1; ++y)\n"
+      "    for (int x = x0; x < x1; ++x)\n"
+      "      set_pixel(Eigen::Vector3f(float(x), float(y), 0), frame_buffer()[get_index(x, y)]);\n"
+      "}\n";
+  const auto with_resolve = [&](std::string source) {
+    REQUIRE(source.size() > 2);
+    REQUIRE(source.compare(source.size() - 2, 2, "}\n") == 0);  // the end of rasterize_triangle
+    return source.replace(source.size() - 2, 2, resolve);
+  };
+  const std::string consistent =
+      own_inside_test_rasterizer("if (e < 0 || (e == 0 && !bottom_right(from, to))) return false;");
+  grader::temp_dir dir("grading-test-");
+  const graded plain = grade_a2(dir.path() / "plain", "rasterize_triangle.cpp", consistent, tests);
+  const graded resolved = grade_a2(dir.path() / "resolved", "rasterize_triangle.cpp", with_resolve(consistent), tests);
+  INFO(resolved.results.dump(1));
+  CHECK(scores(resolved) == scores(plain));
+  for (const json& t : resolved.results["tests"]) CHECK(t["status"] == "passed");
+  const graded inclusive =
+      grade_a2(dir.path() / "inclusive", "rasterize_triangle.cpp", with_resolve(own_inside_test_rasterizer("if (e < 0) return false;")), tests);
+  for (const json& t : inclusive.results["tests"]) {
+    CHECK(t["status"] == "failed");
+    CHECK(t["output"].get<std::string>().find("drawn twice") != std::string::npos);
+  }
+}
