@@ -142,7 +142,7 @@ build_step compile_student(const toolchain& tools, const kit_headers& headers, c
   }
   if (!outcome.ok()) {
     step.log = trim_log(log);
-    if (outcome.what != sandbox_outcome::kind::exit_status) step.log += "\nThe compiler " + outcome.describe() + ".";
+    if (outcome.what != sandbox_outcome::kind::exit_status) step.log += "\nThe compiler " + outcome.sentence();
     return step;
   }
   // Every file the compiler read must be the submission's, the kit's or the system's.
@@ -236,7 +236,7 @@ build_step link_program(const toolchain& tools, const std::vector<fs::path>& obj
   step.ok = outcome.ok() && fs::exists(output);
   step.log = trim_log(log);
   if (!outcome.ok() && outcome.what != sandbox_outcome::kind::exit_status) {
-    step.log += "\nThe linker " + outcome.describe() + ".";
+    step.log += "\nThe linker " + outcome.sentence();
   }
   return step;
 }

@@ -91,7 +91,7 @@ test_result scored_run(const prepared_test& t, const driver_run& run, const fs::
     throw grader_fault("the test " + t.spec.id + " could not be run: " + run.outcome.describe());
   }
   if (!run.outcome.ok()) {
-    test_result r = failed(t.spec, "Your code " + run.outcome.describe() + "." + (note.empty() ? "" : "\n" + note));
+    test_result r = failed(t.spec, "Your code " + run.outcome.sentence() + (note.empty() ? "" : "\n" + note));
     if (!run.outcome.err.empty()) {
       r.output += "\nIt wrote to stderr:\n" + excerpt(run.outcome.err, 2000, run.outcome.err_truncated);
     }

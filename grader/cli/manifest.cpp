@@ -1,5 +1,7 @@
 #include "manifest.h"
 
+#include <cstdlib>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -43,7 +45,10 @@ fs::path manifest::reference(const std::string& a, const std::string& file) cons
 fs::path manifest::tests_dir(const std::string& a) const { return root / "grader" / "tests" / a; }
 fs::path manifest::drivers_dir() const { return root / "grader" / "drivers"; }
 fs::path manifest::expected_dir(const std::string& a) const { return root / "grader" / "expected" / a; }
-fs::path manifest::cache_dir() const { return build_dir / "grader-cache"; }
+fs::path manifest::cache_dir() const {
+  const char* elsewhere = std::getenv("GRADER_CACHE_DIR");
+  return elsewhere && *elsewhere ? fs::path(elsewhere) : build_dir / "grader-cache";
+}
 
 namespace {
 

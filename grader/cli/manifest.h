@@ -52,7 +52,7 @@ struct manifest {
   std::filesystem::path tests_dir(const std::string& assignment) const;
   std::filesystem::path drivers_dir() const;
   std::filesystem::path expected_dir(const std::string& assignment) const;  // grader/expected/<a> (the kit's)
-  std::filesystem::path cache_dir() const;  // <build>/grader-cache
+  std::filesystem::path cache_dir() const;  // <build>/grader-cache, or $GRADER_CACHE_DIR when set
 };
 
 manifest load_manifest(const std::filesystem::path& file);

@@ -203,6 +203,11 @@ sandbox_mode probe() {
 
 }  // namespace
 
+std::string sandbox_outcome::sentence() const {
+  const std::string text = describe();
+  return !text.empty() && (text.back() == '?' || text.back() == '.') ? text : text + ".";
+}
+
 std::string sandbox_outcome::describe() const {
   switch (what) {
     case kind::ok:

@@ -57,6 +57,8 @@ struct sandbox_outcome {
   bool ok() const { return what == kind::ok; }
   // One sentence for a student: "ran out of time: killed after 10.0 s (wall clock)".
   std::string describe() const;
+  // describe() ended as a sentence: with a full stop, unless it ends with a question mark.
+  std::string sentence() const;
 };
 
 // What a finished run means for the feedback, from the process's result and the limits it had.

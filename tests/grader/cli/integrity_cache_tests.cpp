@@ -67,30 +67,37 @@ TEST_CASE("integrity: after a grading nothing in the reference cache is the sand
   }
   grader::temp_dir dir("cache-test-");
   grader::write_reference_submission(kit(), "a2", dir.path() / "submission");
-  for (const std::vector<std::string>& env : {std::vector<std::string>{}, rlimits}) {
-    if (env.empty() && !bubblewrap_works()) continue;
-    INFO((env.empty() ? "bubblewrap" : "rlimits"));
+  // A cache of its own, so that no other test's grading (CTest runs two at once) is caught
+  // half-way, while its runs still belong to the sandbox's user.
+  const fs::path cache = dir.path() / "cache";
+  for (const std::vector<std::string>& mode : {std::vector<std::string>{}, rlimits}) {
+    if (mode.empty() && !bubblewrap_works()) continue;
+    INFO((mode.empty() ? "bubblewrap" : "rlimits"));
+    std::vector<std::string> env = mode;
+    env.push_back("GRADER_CACHE_DIR=" + cache.string());
     fs::remove_all(dir.path() / "out");
     const graded g = grade("a2", dir.path() / "submission", dir.path() / "out", env, five_a2_tests);
     CHECK(g.results["score"].get<double>() == Approx(max_score(g.results)));
-    const std::vector<std::string> found = not_the_graders(kit().cache_dir());
+    const std::vector<std::string> found = not_the_graders(cache);
     for (size_t k = 0; k < found.size() && k < 20; ++k) UNSCOPED_INFO(found[k]);
     CHECK(found.empty());
   }
 }
 
 TEST_CASE("integrity: a poisoned reference cache is found, named, made again, and costs no points", "[grading][slow][integrity][no_asan]") {
-  // no_asan: the cache's checks do not depend on the build. This test changes the build's own
-  // cache (build/grader-cache) and leaves it repaired.
+  // no_asan: the cache's checks do not depend on the build. The test poisons a cache of its own
+  // ($GRADER_CACHE_DIR), not the build's, which other tests use at the same time.
   grader::temp_dir dir("cache-test-");
   const fs::path submission = dir.path() / "submission";
   grader::write_reference_submission(kit(), "a2", submission);
-  const graded first = grade("a2", submission, dir.path() / "first", {}, five_a2_tests);
+  const fs::path cache = dir.path() / "cache";
+  const std::vector<std::string> env = {"GRADER_CACHE_DIR=" + cache.string()};
+  const graded first = grade("a2", submission, dir.path() / "first", env, five_a2_tests);
   REQUIRE(first.results["score"].get<double>() == Approx(max_score(first.results)));
 
-  const std::vector<fs::path> poisoned = poison_outputs(kit().cache_dir() / "a2");
+  const std::vector<fs::path> poisoned = poison_outputs(cache / "a2");
   REQUIRE(!poisoned.empty());
-  const graded again = grade("a2", submission, dir.path() / "again", {}, five_a2_tests);
+  const graded again = grade("a2", submission, dir.path() / "again", env, five_a2_tests);
   INFO("grader said:\n" << again.run.err);
   CHECK(again.results["score"].get<double>() == Approx(max_score(again.results)));
   CHECK(again.run.err.find("warning: the reference cache's ") != std::string::npos);
@@ -100,17 +107,17 @@ TEST_CASE("integrity: a poisoned reference cache is found, named, made again, an
 
   // The driver changed (a byte added: it still runs): the entry is built again.
   fs::path driver;
-  for (const auto& entry : fs::directory_iterator(kit().cache_dir() / "a2")) {
+  for (const auto& entry : fs::directory_iterator(cache / "a2")) {
     if (fs::exists(entry.path() / "bin" / "driver")) driver = entry.path() / "bin" / "driver";
   }
   REQUIRE(!driver.empty());
   std::ofstream(driver, std::ios::binary | std::ios::app) << '\n';
-  const graded rebuilt = grade("a2", submission, dir.path() / "rebuilt", {}, five_a2_tests);
+  const graded rebuilt = grade("a2", submission, dir.path() / "rebuilt", env, five_a2_tests);
   INFO("grader said:\n" << rebuilt.run.err);
   CHECK(rebuilt.run.err.find("warning: the reference cache's " + driver.string()) != std::string::npos);
   CHECK(rebuilt.run.err.find("building the reference again") != std::string::npos);
   CHECK(rebuilt.results["score"].get<double>() == Approx(max_score(rebuilt.results)));
   // Made again: the next grading finds nothing to warn about.
-  const graded third = grade("a2", submission, dir.path() / "third", {}, five_a2_tests);
+  const graded third = grade("a2", submission, dir.path() / "third", env, five_a2_tests);
   CHECK(third.run.err.find("warning: the reference cache's ") == std::string::npos);
 }
