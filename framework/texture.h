@@ -1,9 +1,15 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
+
+// Declared only: a task file that includes this header (through rasterizer.h or shader.h) does not
+// parse OpenCV, which more than halves its compile time. Whoever makes a Texture from a cv::Mat
+// includes <opencv2/core.hpp> itself.
+namespace cv {
+class Mat;
+}
 
 // A texture image, sampled by texture coordinates (u, v) (docs/conventions.md, "Texture
 // coordinates"): u = 0 is the left edge of the image, u = 1 the right edge; v = 0 is the BOTTOM

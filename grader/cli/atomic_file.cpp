@@ -1,6 +1,7 @@
 #include "atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -68,18 +69,26 @@ std::string read_file(const fs::path& file) {
   // Close-on-exec: another thread may be starting a sandbox meanwhile.
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw std::runtime_error(error_text("cannot read", file));
-  std::string content;
-  char buffer[65536];
-  for (ssize_t n; (n = ::read(fd, buffer, sizeof(buffer))) != 0;) {
+  // Read straight into a string of the file's size (growing it by appends copied every byte of a
+  // 6 MB output several times); a file that grows meanwhile is read to its end all the same.
+  struct stat info {};
+  // One byte more, so that the read that finds the end needs no room of its own.
+  std::string content(::fstat(fd, &info) == 0 && info.st_size > 0 ? size_t(info.st_size) + 1 : 4096, '\0');
+  size_t used = 0;
+  for (;;) {
+    if (used == content.size()) content.resize(content.size() * 2);
+    const ssize_t n = ::read(fd, content.data() + used, content.size() - used);
+    if (n == 0) break;
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
       const std::string message = error_text("cannot read", file);
       ::close(fd);
       throw std::runtime_error(message);
     }
-    content.append(buffer, size_t(n));
+    used += size_t(n);
   }
   ::close(fd);
+  content.resize(used);
   return content;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -10,17 +11,34 @@
 namespace grader {
 namespace fs = std::filesystem;
 
+namespace {
+
+constexpr std::uint64_t k1 = 0x9e3779b97f4a7c15ull, k2 = 0xc2b2ae3d27d4eb4full;
+
+std::uint64_t mix(std::uint64_t state, std::uint64_t word) {
+  state ^= word * k2;
+  state = (state << 31) | (state >> 33);
+  return state * k1;
+}
+
+}  // namespace
+
+// Eight bytes at a time (a reference cache check hashes about 90 MB of outputs: byte-wise FNV-1a
+// took a quarter of a second of every grading), then the tail and the length, so that ("ab", "c")
+// and ("a", "bc") differ.
 content_hash& content_hash::add(std::string_view bytes) {
-  for (unsigned char c : bytes) {
-    state_ ^= c;
-    state_ *= 1099511628211ull;
+  const char* p = bytes.data();
+  size_t left = bytes.size();
+  for (; left >= 8; p += 8, left -= 8) {
+    std::uint64_t word;
+    std::memcpy(&word, p, 8);
+    state_ = mix(state_, word);
   }
-  // A separator, so that ("ab", "c") and ("a", "bc") differ.
-  const std::string size = "|" + std::to_string(bytes.size()) + "|";
-  for (unsigned char c : size) {
-    state_ ^= c;
-    state_ *= 1099511628211ull;
-  }
+  std::uint64_t tail = 0;
+  std::memcpy(&tail, p, left);
+  state_ = mix(state_, tail);
+  state_ = mix(state_, bytes.size() ^ 0xa5a5a5a5a5a5a5a5ull);
+  state_ ^= state_ >> 29;
   return *this;
 }
 

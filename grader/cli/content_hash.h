@@ -1,7 +1,7 @@
 #pragma once
 
-// A content hash for cache keys (the reference's outputs, docs/grader.md): FNV-1a, 64 bits,
-// over names and contents in a fixed order. It tells versions of the instructor's own files
+// A content hash for cache keys (the reference's outputs, docs/grader.md): 64 bits, eight bytes
+// at a time with a multiply-rotate mix, over names and contents in a fixed order. It tells versions of the instructor's own files
 // apart; it is not a defence against forged collisions (nothing a student sends is hashed).
 
 #include <cstdint>
@@ -24,7 +24,7 @@ class content_hash {
   std::string hex() const;  // 16 hex digits
 
  private:
-  std::uint64_t state_ = 14695981039346656037ull;
+  std::uint64_t state_ = 0x243f6a8885a308d3ull;
 };
 
 }  // namespace grader

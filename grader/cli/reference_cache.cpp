@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bump when the layout or the way things are built changes: old entries are then ignored.
-constexpr const char* cache_format = "grader reference cache 4";
+constexpr const char* cache_format = "grader reference cache 5";
 
 std::vector<std::string> header_sources(const manifest& kit, const std::string& assignment) {
   std::vector<std::string> subdirs;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <opencv2/core.hpp>
 
 #include "procedural_texture.h"
 #include "texture.h"

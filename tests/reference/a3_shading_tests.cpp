@@ -2,6 +2,7 @@
 // computed by hand, the bump normal's direction, bilinear filtering.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <opencv2/core.hpp>
 
 #include "a3.h"
 #include "rasterizer.h"
