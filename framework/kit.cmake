@@ -50,15 +50,15 @@ function(kit_include_dirs assignment out)
   set(${out} ${result} PARENT_SCOPE)
 endfunction()
 
-# kit_assignment(<name> TASKS <files...> [UPSTREAM <assignments...>] [APP <main.cpp>] [FILLS_TRIANGLES]
-#                [SCENES])
-# SCENES: the app takes --scene FILE (links kit_scene; docs/scenes.md).
+# kit_assignment(<name> TASKS <files...> [UPSTREAM <assignments...>] [APP <main.cpp>] [FILLS_TRIANGLES])
 # The public tests are not programs of the build: they are the grader's test files marked
 # "visible" (grader/tests/<name>/), run with `build/bin/grader selftest <name>`.
 # FILLS_TRIANGLES: the assignment's tasks define rst::rasterizer::rasterize_triangle*; without it
-# (and without an upstream that does) the app links framework/fill_not_linked.cpp instead.
+# (and without an upstream that does) the app links framework/course/fill_not_linked.cpp instead.
+# Task files compile against the student API alone: framework/course/, the assignment's headers,
+# and the wall (framework/CMakeLists.txt) that names any other framework header as not part of it.
 function(kit_assignment name)
-  cmake_parse_arguments(ARG "FILLS_TRIANGLES;SCENES" "APP" "TASKS;UPSTREAM" ${ARGN})
+  cmake_parse_arguments(ARG "FILLS_TRIANGLES" "APP" "TASKS;UPSTREAM" ${ARGN})
   get_property(known GLOBAL PROPERTY KIT_ASSIGNMENTS)
   foreach(up IN LISTS ARG_UPSTREAM)
     if(NOT up IN_LIST known)
@@ -94,22 +94,19 @@ function(kit_assignment name)
     endif()
     kit_task_sources(${name} ${variant} sources)
     if(NOT fills)
-      list(APPEND sources "${KIT_ROOT}/framework/fill_not_linked.cpp")
+      list(APPEND sources "${KIT_ROOT}/framework/course/fill_not_linked.cpp")
     endif()
     set(objects ${name}_tasks${suffix})
     add_library(${objects} OBJECT ${sources})
-    target_include_directories(${objects} PUBLIC ${include_dirs})
-    target_link_libraries(${objects} PUBLIC kit_framework)
+    target_include_directories(${objects} PUBLIC ${include_dirs} PRIVATE ${KIT_STUDENT_API_WALL})
+    target_link_libraries(${objects} PUBLIC kit_course)
 
     # The sanitizer build (KIT_SANITIZE) tests the framework, the grader and the task code, not the
     # apps (tests/CMakeLists.txt).
     if(ARG_APP AND NOT KIT_SANITIZE)
       set_property(GLOBAL APPEND PROPERTY KIT_APPS ${name}${suffix})
       add_executable(${name}${suffix} ${ARG_APP})
-      target_link_libraries(${name}${suffix} PRIVATE ${objects} kit_framework)
-      if(ARG_SCENES)
-        target_link_libraries(${name}${suffix} PRIVATE kit_scene)
-      endif()
+      target_link_libraries(${name}${suffix} PRIVATE ${objects} kit_app)
     endif()
   endforeach()
 endfunction()
@@ -118,7 +115,8 @@ endfunction()
 # build, written at generate time: every assignment with its task files and their task ids (from
 # the first "// A2T1: ..." line of each stub), its upstream assignments and include folders, and
 # how to compile a student's task file and link a driver like the kit does (compiler, flags, the
-# kit_framework archive and the libraries it needs). Call it after every kit_assignment().
+# kit_course archive and the libraries it needs), which folders are the student API (with the
+# wall after them), and which hold the engine headers that only trusted code (the drivers) sees. Call it after every kit_assignment().
 function(kit_manifest_json_string value out)
   string(REPLACE "\\" "\\\\" value "${value}")
   string(REPLACE "\"" "\\\"" value "${value}")
@@ -144,12 +142,12 @@ function(kit_grader_manifest file)
   list(APPEND flags ${directory_options})
   get_directory_property(link_options DIRECTORY "${KIT_ROOT}" LINK_OPTIONS)
 
-  # What a driver links after the kit_framework archive: kit_scene (a test's scene input), then
-  # kit_framework again for what kit_scene uses of it, then the libraries both link: real
-  # library files (imported targets) and their include folders.
-  set(libraries "$<TARGET_FILE:kit_scene>" "$<TARGET_FILE:kit_framework>")
+  # What a driver links after the kit_course archive: kit_scene (a test's scene input), kit_exact
+  # (what kit_scene uses of it), kit_course again for what both use of it, then the libraries they
+  # link: real library files (imported targets) and their include folders.
+  set(libraries "$<TARGET_FILE:kit_scene>" "$<TARGET_FILE:kit_exact>" "$<TARGET_FILE:kit_course>")
   set(system_includes ${OpenCV_INCLUDE_DIRS})
-  get_target_property(framework_links kit_framework LINK_LIBRARIES)
+  get_target_property(framework_links kit_course LINK_LIBRARIES)
   find_package(tinyobjloader REQUIRED)  # imported targets are per directory
   list(APPEND framework_links tinyobjloader::tinyobjloader)
   foreach(lib IN LISTS framework_links)
@@ -176,6 +174,9 @@ function(kit_grader_manifest file)
   kit_manifest_json_list(link_options_json ${link_options})
   kit_manifest_json_list(includes_json ${system_includes})
   kit_manifest_json_list(libraries_json ${libraries})
+  kit_manifest_json_list(student_api_json "${KIT_ROOT}/framework/course" "${KIT_STUDENT_API_WALL}")
+  kit_manifest_json_list(engine_json "${KIT_ROOT}/framework/exact" "${KIT_ROOT}/framework/scene"
+                         "${KIT_ROOT}/framework/app" "${KIT_ROOT}/framework/pipeline")
   if(KIT_SANITIZE)
     set(sanitize true)
   else()
@@ -231,8 +232,10 @@ function(kit_grader_manifest file)
   \"compile_flags\": ${flags_json},
   \"link_options\": ${link_options_json},
   \"system_include_dirs\": ${includes_json},
-  \"framework_archive\": \"$<TARGET_FILE:kit_framework>\",
+  \"framework_archive\": \"$<TARGET_FILE:kit_course>\",
   \"libraries\": ${libraries_json},
+  \"student_api_dirs\": ${student_api_json},
+  \"engine_include_dirs\": ${engine_json},
   \"sanitize\": ${sanitize},
   \"has_reference\": ${has_reference},
   \"assignments\": {

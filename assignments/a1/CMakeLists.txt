@@ -1,4 +1,3 @@
 kit_assignment(a1
   TASKS model_matrix.cpp projection_matrix.cpp rotation.cpp view_matrix.cpp
-  APP main.cpp
-  SCENES)
+  APP main.cpp)

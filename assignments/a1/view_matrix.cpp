@@ -11,7 +11,7 @@
 // Rules: gaze and up need not be unit vectors, and up need not be perpendicular to gaze (use the
 // part of up that is perpendicular to gaze). A zero gaze, or an up parallel to the gaze, has no
 // answer: throw std::invalid_argument saying which. The course's own view matrix (a translation,
-// framework/camera.h) is the case gaze = (0, 0, -1), up = (0, 1, 0).
+// framework/course/camera.h) is the case gaze = (0, 0, -1), up = (0, 1, 0).
 Eigen::Matrix4f get_view_matrix(Eigen::Vector3f eye, Eigen::Vector3f gaze, Eigen::Vector3f up) {
   // TODO A1T4: build R_view and T_view and return R_view * T_view.
   return Eigen::Matrix4f::Identity();

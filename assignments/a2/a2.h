@@ -2,7 +2,7 @@
 
 // Assignment 2: triangles and the z-buffer. Declarations of the task files; the contract of each
 // function is written above its stub. rasterize_triangle (A2T2) and rasterize_triangle_msaa
-// (A2T3) are members of rst::rasterizer (framework/rasterizer.h).
+// (A2T3) are members of rst::rasterizer (framework/course/rasterizer.h).
 
 #include <Eigen/Dense>
 

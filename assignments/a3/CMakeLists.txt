@@ -3,5 +3,4 @@ kit_assignment(a3
         displacement_fragment_shader.cpp texture_bilinear.cpp
   UPSTREAM a2
   FILLS_TRIANGLES
-  APP main.cpp
-  SCENES)
+  APP main.cpp)

@@ -2,9 +2,9 @@
 
 // Assignment 3: shading and texture mapping. Declarations of the task files and the course's
 // shading constants; the contract of each function is written above its stub.
-// rasterize_triangle(t, view_pos) (A3T1) is a member of rst::rasterizer (framework/rasterizer.h);
-// Texture::getColorBilinear (A3T6) is declared in framework/texture.h. normal_fragment_shader is
-// given (framework/shader.h).
+// rasterize_triangle(t, view_pos) (A3T1) is a member of rst::rasterizer (framework/course/rasterizer.h);
+// Texture::getColorBilinear (A3T6) is declared in framework/course/texture.h. normal_fragment_shader is
+// given (framework/course/shader.h).
 
 #include <Eigen/Dense>
 #include <array>

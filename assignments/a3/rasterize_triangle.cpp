@@ -22,7 +22,7 @@
 //      view position (view_pos[i]). Screen-space weights are not the surface's weights: an
 //      attribute A is interpolated as
 //        (alpha A0 / w0 + beta A1 / w1 + gamma A2 / w2) / (alpha / w0 + beta / w1 + gamma / w2)
-//      with wi = t.w[i] (framework/perspective_interpolation.h does exactly this);
+//      with wi = t.w[i] (framework/course/perspective_interpolation.h does exactly this);
 //   4. build the payload and shade:
 //        fragment_shader_payload payload(color, normal.normalized(), tex_coords,
 //                                        texture ? &*texture : nullptr);

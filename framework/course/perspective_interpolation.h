@@ -5,7 +5,7 @@
 // Perspective-correct interpolation of vertex attributes (colours, normals, texture coordinates)
 // inside a screen-space triangle.
 //
-// The screen-space barycentric weights (alpha, beta, gamma) of framework/barycentric.h are affine
+// The screen-space barycentric weights (alpha, beta, gamma) of framework/course/barycentric.h are affine
 // in screen space. Depth after the divide is affine in screen space too, so it takes them as they
 // are; an attribute A is affine in view space instead, and after the divide it is A / w that is
 // affine in screen space (w: the vertex's clip-space w, Triangle::w, which for the lecture's

@@ -71,7 +71,7 @@ public:
   // For tests and the grader's drivers, which hand a rasterization task its exact input.
   void draw_screen_triangles(const std::vector<Triangle>& triangles);
 
-  // Assignment 3's pipeline (framework/shaded_draw.cpp), with the course's API. Each triangle of
+  // Assignment 3's pipeline (framework/course/shaded_draw.cpp), with the course's API. Each triangle of
   // the list holds model-space positions (v[i]), normals, texture coordinates and colours. draw()
   // runs the vertex shader on each position, transforms positions by model, view and projection,
   // and gives each vertex its view-space position (view * model * p) and view-space normal (by

@@ -9,7 +9,7 @@
 
 // Exact coverage of a list of screen-space triangles, set up four at a time (docs/performance.md):
 // the same pixels as rst::exact_triangle and for_each_covered_span one triangle after another
-// (framework/exact_raster.h, docs/robustness.md), visited in the same order. On x86-64 four
+// (framework/exact/exact_raster.h, docs/robustness.md), visited in the same order. On x86-64 four
 // triangles are validated, snapped and given their pixel box and 32-bit edge functions together,
 // one per SSE2 lane; a triangle that does not take the narrow path (a box more than 8 pixels wide
 // or 256 high, a vertex beyond the guard band, NaN or infinite) and the last few of the list

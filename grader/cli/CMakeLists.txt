@@ -52,4 +52,4 @@ target_link_libraries(grader_runner PRIVATE grader_cli)
 add_executable(grader main.cpp)
 target_link_libraries(grader PRIVATE grader_cli grader_evaluation CLI11::CLI11)
 # The grader links drivers against the framework's archive; build it first.
-add_dependencies(grader kit_framework grader_runner)
+add_dependencies(grader kit_course kit_exact kit_scene grader_runner)

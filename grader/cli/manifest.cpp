@@ -86,6 +86,8 @@ manifest load_manifest(const fs::path& file) {
   m.system_include_dirs = paths(field<std::vector<std::string>>(json, "system_include_dirs", file));
   m.framework_archive = field<std::string>(json, "framework_archive", file);
   m.libraries = field<std::vector<std::string>>(json, "libraries", file);
+  m.student_api_dirs = paths(field<std::vector<std::string>>(json, "student_api_dirs", file));
+  m.engine_include_dirs = paths(field<std::vector<std::string>>(json, "engine_include_dirs", file));
   m.sanitize = json.value("sanitize", false);
   m.has_reference = json.value("has_reference", true);
   const nlohmann::json assignments = field<nlohmann::json>(json, "assignments", file);

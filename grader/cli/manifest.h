@@ -23,7 +23,7 @@ struct assignment_info {
   std::vector<task_file> tasks;                     // its own task files (the ones a submission holds)
   std::vector<std::string> upstream;                // assignments whose task files it also links
   std::vector<std::filesystem::path> include_dirs;  // assignments/<a> and upstream ones
-  bool fills_triangles = false;                     // else framework/fill_not_linked.cpp is linked
+  bool fills_triangles = false;                     // else framework/course/fill_not_linked.cpp is linked
 };
 
 struct manifest {
@@ -36,6 +36,13 @@ struct manifest {
   std::vector<std::filesystem::path> system_include_dirs;
   std::filesystem::path framework_archive;
   std::vector<std::string> libraries;
+  // The student API's header folders, in include order: framework/course/ and the wall
+  // (framework/CMakeLists.txt: an #error header for each engine header). A submission's compile
+  // sees these and its assignment's headers, nothing else of the framework.
+  std::vector<std::filesystem::path> student_api_dirs;
+  // The framework's other header folders (exact/, scene/, app/, pipeline/): for trusted compiles
+  // (the drivers) only.
+  std::vector<std::filesystem::path> engine_include_dirs;
   bool sanitize = false;
   // false in the student kit (grader export-kit): no reference/, no hidden tests; the expected
   // outputs of the public tests are shipped in grader/expected/ instead.

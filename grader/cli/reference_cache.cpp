@@ -28,19 +28,12 @@ namespace {
 // Bump when the layout or the way things are built changes: old entries are then ignored.
 constexpr const char* cache_format = "grader reference cache 5";
 
-std::vector<std::string> header_sources(const manifest& kit, const std::string& assignment) {
-  std::vector<std::string> subdirs;
-  for (const fs::path& dir : kit.assignment(assignment).include_dirs) subdirs.push_back(dir.filename().string());
-  subdirs.push_back("framework");
-  return subdirs;
-}
-
-fs::path header_source_dir(const manifest& kit, const std::string& assignment, const std::string& subdir) {
-  if (subdir == "framework") return kit.root / "framework";
-  for (const fs::path& dir : kit.assignment(assignment).include_dirs) {
-    if (dir.filename() == subdir) return dir;
-  }
-  return {};
+// The header folders a submission's compile sees, in include order, by folder name: the
+// assignment's and its upstream ones' (a2, a1), then the student API's (course, the wall).
+std::vector<fs::path> header_source_dirs(const manifest& kit, const std::string& assignment) {
+  std::vector<fs::path> dirs = kit.assignment(assignment).include_dirs;
+  dirs.insert(dirs.end(), kit.student_api_dirs.begin(), kit.student_api_dirs.end());
+  return dirs;
 }
 
 // The driver's sources: <a>_driver.cpp and the shared sources of grader/drivers/ (any .cpp that
@@ -230,10 +223,11 @@ void build_into(const fs::path& dir, reference_build& b, const manifest& kit, co
   const std::string& a = b.assignment;
   // kit/: copies of the headers, and the precompiled header.
   b.headers.dir = dir / "kit";
-  b.headers.include_subdirs = header_sources(kit, a);
-  for (const std::string& sub : b.headers.include_subdirs) {
+  for (const fs::path& source : header_source_dirs(kit, a)) {
+    const std::string sub = source.filename().string();
+    b.headers.include_subdirs.push_back(sub);
     make_folder(b.headers.dir / sub);
-    for (const auto& entry : fs::directory_iterator(header_source_dir(kit, a, sub))) {
+    for (const auto& entry : fs::directory_iterator(source)) {
       if (entry.path().extension() == ".h" && entry.is_regular_file()) {
         fs::copy_file(entry.path(), b.headers.dir / sub / entry.path().filename());
       }
@@ -255,11 +249,12 @@ void build_into(const fs::path& dir, reference_build& b, const manifest& kit, co
     const fs::path object = fs::path("obj") / owner / (task.file + ".o");
     jobs_list.push_back({kit.reference(owner, task.file), object, {}, object_key(owner, task.file)});
   }
+  // The drivers are trusted: they see the engine's headers too, before the wall.
+  std::vector<fs::path> driver_includes = {kit.drivers_dir(), kit.root / "grader"};
+  driver_includes.insert(driver_includes.end(), kit.engine_include_dirs.begin(), kit.engine_include_dirs.end());
   for (const fs::path& source : driver_sources(kit, a)) {
-    jobs_list.push_back({source,
-                         fs::path("obj") / "driver" / (source.filename().string() + ".o"),
-                         {kit.drivers_dir(), kit.root / "grader"},
-                         ""});
+    jobs_list.push_back(
+        {source, fs::path("obj") / "driver" / (source.filename().string() + ".o"), driver_includes, ""});
   }
   for (const task_file& task : kit.assignment(a).tasks) {
     if (!kit.has_reference) break;  // in the kit, assignments/ holds the student's files, not stubs
@@ -268,7 +263,7 @@ void build_into(const fs::path& dir, reference_build& b, const manifest& kit, co
   }
   if (!kit.assignment(a).fills_triangles) {
     jobs_list.push_back(
-        {kit.root / "framework" / "fill_not_linked.cpp", fs::path("obj") / "extra" / "fill_not_linked.o", {}, ""});
+        {kit.root / "framework" / "course" / "fill_not_linked.cpp", fs::path("obj") / "extra" / "fill_not_linked.o", {}, ""});
   }
   for (const job& j : jobs_list) make_folder((dir / j.object).parent_path());
   std::vector<build_step> steps(jobs_list.size());

@@ -18,6 +18,6 @@ add_library(grader_evaluation STATIC
   mistakes.cpp
   evaluate.cpp)
 target_include_directories(grader_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(grader_evaluation PUBLIC nlohmann_json::nlohmann_json kit_framework kit_scene ZLIB::ZLIB)
+target_link_libraries(grader_evaluation PUBLIC nlohmann_json::nlohmann_json kit_scene ZLIB::ZLIB)
 # A test's "scene_file" is relative to the repository (the student kit's root, in the kit).
 target_compile_definitions(grader_evaluation PRIVATE GRADER_REPOSITORY_ROOT="${KIT_ROOT}")

@@ -1,19 +1,35 @@
+#include <algorithm>
+#include <cmath>
+
 #include "a2.h"
 #include "barycentric.h"
-#include "exact_raster.h"
 #include "rasterizer.h"
 
-// A2T2 reference: coverage from the exact core (framework/exact_raster.h: snapped to 1/256 pixel,
-// top-left rule) at pixel centres, screen-space depth, z-buffer.
+// A2T2 reference, written as the handout asks a student to: the bounding box clamped to the
+// image, the A2T1 inside test at each pixel centre, screen-space depth, the z-buffer (smaller is
+// closer). insideTriangle's top-left rule makes a shared edge's pixels belong to one triangle.
 void rst::rasterizer::rasterize_triangle(const Triangle& t) {
-  for_each_covered_pixel(exact_triangle(t.v), width, height, [&](int x, int y) {
-    const float px = x + 0.5f, py = y + 0.5f;
-    const auto [alpha, beta, gamma] = computeBarycentric2D(px, py, t.v);
-    const float depth = alpha * t.v[0].z() + beta * t.v[1].z() + gamma * t.v[2].z();
-    float& stored = depth_buf[get_index(x, y)];
-    if (depth < stored) {
-      stored = depth;
-      set_pixel(Eigen::Vector3f(float(x), float(y), depth), t.getColor());
+  // The bounding box, clamped to the image (in float first: a vertex can be far outside it).
+  const float min_x = std::min({t.v[0].x(), t.v[1].x(), t.v[2].x()});
+  const float max_x = std::max({t.v[0].x(), t.v[1].x(), t.v[2].x()});
+  const float min_y = std::min({t.v[0].y(), t.v[1].y(), t.v[2].y()});
+  const float max_y = std::max({t.v[0].y(), t.v[1].y(), t.v[2].y()});
+  if (!(max_x >= 0 && max_y >= 0 && min_x < width && min_y < height)) return;  // also NaN
+  const int x0 = int(std::clamp(std::floor(min_x), 0.0f, float(width - 1)));
+  const int x1 = int(std::clamp(std::floor(max_x), 0.0f, float(width - 1)));
+  const int y0 = int(std::clamp(std::floor(min_y), 0.0f, float(height - 1)));
+  const int y1 = int(std::clamp(std::floor(max_y), 0.0f, float(height - 1)));
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const float px = x + 0.5f, py = y + 0.5f;
+      if (!insideTriangle(px, py, t.v)) continue;
+      const auto [alpha, beta, gamma] = computeBarycentric2D(px, py, t.v);
+      const float depth = alpha * t.v[0].z() + beta * t.v[1].z() + gamma * t.v[2].z();
+      float& stored = depth_buf[get_index(x, y)];
+      if (depth < stored) {
+        stored = depth;
+        set_pixel(Eigen::Vector3f(float(x), float(y), depth), t.getColor());
+      }
     }
-  });
+  }
 }

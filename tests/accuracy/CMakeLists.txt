@@ -1,5 +1,5 @@
 # Accuracy against exact ground truth (label "accuracy"); docs/accuracy.md.
-#   accuracy_tests  exact area coverage (framework/coverage_area.h) and the sanity anchor: sample
+#   accuracy_tests  exact area coverage (framework/exact/coverage_area.h) and the sanity anchor: sample
 #                   patterns' coverage error on straight edges against published figures; the
 #                   error figures, heatmaps and error-time plots of the accuracy report; its ground
 #                   truth, renderers and filters against each other and the scene pipeline

@@ -1,4 +1,4 @@
-// The ground truth of anti-aliasing (framework/coverage_area.h): exact pixel coverage by area.
+// The ground truth of anti-aliasing (framework/exact/coverage_area.h): exact pixel coverage by area.
 #include <catch2/catch.hpp>
 
 #include <random>

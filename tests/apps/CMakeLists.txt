@@ -115,5 +115,5 @@ endif()
 # A3's frames per second per mode (docs/a3_performance.md): a command, not a test.
 if(TARGET a3_tasks_reference)
   add_executable(a3_frame_rate a3_frame_rate.cpp)
-  target_link_libraries(a3_frame_rate PRIVATE a3_tasks_reference kit_scene kit_framework CLI11::CLI11)
+  target_link_libraries(a3_frame_rate PRIVATE a3_tasks_reference kit_scene CLI11::CLI11)
 endif()

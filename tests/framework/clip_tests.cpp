@@ -1,4 +1,4 @@
-// rst::clip_polygon: near-plane clipping in homogeneous coordinates (framework/clip.h).
+// rst::clip_polygon: near-plane clipping in homogeneous coordinates (framework/course/clip.h).
 //
 // Vertices are made from view-space points with the lecture's projection for zNear = 1, zFar = 9
 // (n = -1, f = -9), written out here so the test does not depend on A1:

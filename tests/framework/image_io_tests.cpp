@@ -1,4 +1,4 @@
-// Image orientation and PNG round trip (framework/image_io.h).
+// Image orientation and PNG round trip (framework/course/image_io.h).
 #include <unistd.h>
 
 #include <catch2/catch.hpp>

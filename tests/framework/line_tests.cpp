@@ -1,4 +1,4 @@
-// rst::draw_line and rst::clip_segment (framework/line.h).
+// rst::draw_line and rst::clip_segment (framework/course/line.h).
 #include <catch2/catch.hpp>
 #include <limits>
 #include <set>

@@ -1,4 +1,4 @@
-// Mipmaps and trilinear filtering (framework/mipmap.h).
+// Mipmaps and trilinear filtering (framework/pipeline/mipmap.h).
 #include <catch2/catch.hpp>
 
 #include <opencv2/core.hpp>

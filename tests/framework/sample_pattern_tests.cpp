@@ -1,4 +1,4 @@
-// rst::sample_pattern (framework/sample_pattern.h): offsets from the pixel's lower-left corner.
+// rst::sample_pattern (framework/course/sample_pattern.h): offsets from the pixel's lower-left corner.
 #include <catch2/catch.hpp>
 #include <stdexcept>
 

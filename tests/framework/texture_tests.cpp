@@ -1,5 +1,5 @@
-// Texture sampling (framework/texture.h): v = 0 at the bottom, clamp-to-edge, NaN, errors; and
-// the procedural textures' orientation (framework/procedural_texture.h).
+// Texture sampling (framework/course/texture.h): v = 0 at the bottom, clamp-to-edge, NaN, errors; and
+// the procedural textures' orientation (framework/scene/procedural_texture.h).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-// Triangle (framework/triangle.h): validated setters and toVector4 with the real w.
+// Triangle (framework/course/triangle.h): validated setters and toVector4 with the real w.
 #include <catch2/catch.hpp>
 #include <limits>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-// rst::viewport (framework/viewport.h): NDC [-1, 1]^2 to [0, width] x [0, height], depth = (1 - z) / 2.
+// rst::viewport (framework/course/viewport.h): NDC [-1, 1]^2 to [0, width] x [0, height], depth = (1 - z) / 2.
 #include <catch2/catch.hpp>
 
 #include "rasterizer.h"

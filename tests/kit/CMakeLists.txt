@@ -12,7 +12,7 @@ target_link_libraries(kit_export_tests PRIVATE grader_cli grader_evaluation kit_
 # between runs like the build's own grader-cache.
 target_compile_definitions(kit_export_tests PRIVATE GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json"
                                                     KIT_MODE_BUILD_DIR="${CMAKE_CURRENT_BINARY_DIR}/kit-mode")
-add_dependencies(kit_export_tests kit_framework)
+add_dependencies(kit_export_tests kit_course kit_exact kit_scene)
 kit_catch_tests(kit_export_tests PREFIX "kit/" LABELS kit TIMEOUT 1800)
 
 # The Gradescope package run as Gradescope runs it, in a stand-in for /autograder

@@ -48,7 +48,7 @@ done
 [[ -n $hidden_test ]] || fail "$assignment has no hidden test to look for"
 reference_files=("$repo/reference/$assignment"/*.cpp)
 reference_file=$(basename "${reference_files[0]}")
-for wanted in setup.sh run_autograder assignment kit/CMakeLists.txt kit/install_missing_packages.sh kit/framework/rasterizer.cpp \
+for wanted in setup.sh run_autograder assignment kit/CMakeLists.txt kit/install_missing_packages.sh kit/framework/course/rasterizer.cpp \
   kit/grader/cli/main.cpp "kit/reference/$assignment/$reference_file" "kit/grader/tests/$assignment/$hidden_test"; do
   grep -qxF "$wanted" <<<"$listing" || fail "the zip lacks $wanted"
 done

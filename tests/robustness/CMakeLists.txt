@@ -1,13 +1,13 @@
 # Hard cases of rasterization (label "robustness"); docs/robustness.md lists each case, the rule
 # that decides it and the figure measured here.
-#   robustness_coverage_tests   coverage by the exact core (framework/exact_raster.h), and the batched
+#   robustness_coverage_tests   coverage by the exact core (framework/exact/exact_raster.h), and the batched
 #                               core (exact_raster_batch.h) against the one-triangle path
 #   robustness/llvmpipe_oracle  the same coverage against Mesa's llvmpipe, pixel for pixel
 #   raster_bench                a benchmark command, not a test (docs/performance.md)
 add_executable(robustness_coverage_tests coverage_tests.cpp batch_coverage_tests.cpp)
 target_include_directories(robustness_coverage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                              ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
-target_link_libraries(robustness_coverage_tests PRIVATE kit_framework kit_catch_main)
+target_link_libraries(robustness_coverage_tests PRIVATE kit_exact kit_catch_main)
 kit_catch_tests(robustness_coverage_tests PREFIX "robustness/" LABELS robustness)
 
 # The llvmpipe oracle and the benchmarks: Release only (the oracle is no_asan, below; the
@@ -30,14 +30,14 @@ if(NOT KIT_SANITIZE)
     # Mesa's driver allocates what it never frees (LeakSanitizer reports it at exit) and its
     # LLVM-compiled code is not instrumented.
     add_executable(robustness_llvmpipe_oracle llvmpipe_oracle.cpp)
-    target_link_libraries(robustness_llvmpipe_oracle PRIVATE kit_llvmpipe_renderer kit_framework)
+    target_link_libraries(robustness_llvmpipe_oracle PRIVATE kit_llvmpipe_renderer kit_exact)
     add_test(NAME robustness/llvmpipe_oracle COMMAND robustness_llvmpipe_oracle)
     set_tests_properties(robustness/llvmpipe_oracle PROPERTIES LABELS "robustness;no_asan" SKIP_RETURN_CODE 77)
   endif()
 
   add_executable(raster_bench raster_bench.cpp)
   target_include_directories(raster_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(raster_bench PRIVATE kit_framework)
+  target_link_libraries(raster_bench PRIVATE kit_exact)
   if(KIT_EGL_GLES_FOUND)
     target_link_libraries(raster_bench PRIVATE kit_llvmpipe_renderer)
     target_compile_definitions(raster_bench PRIVATE KIT_HAVE_LLVMPIPE)
@@ -62,7 +62,7 @@ add_executable(robustness_pipeline_tests
   pipeline_nonfinite_tests.cpp)
 target_include_directories(robustness_pipeline_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                              ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
-target_link_libraries(robustness_pipeline_tests PRIVATE a2_tasks_reference kit_framework kit_catch_main)
+target_link_libraries(robustness_pipeline_tests PRIVATE a2_tasks_reference kit_exact kit_catch_main)
 kit_catch_tests(robustness_pipeline_tests PREFIX "robustness/" LABELS robustness)
 
 if(NOT KIT_SANITIZE)
@@ -71,5 +71,5 @@ if(NOT KIT_SANITIZE)
   #                               tables of docs/robustness.md
   add_executable(depth_precision depth_precision_main.cpp)
   target_include_directories(depth_precision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
-  target_link_libraries(depth_precision PRIVATE a2_tasks_reference kit_framework)
+  target_link_libraries(depth_precision PRIVATE a2_tasks_reference kit_exact)
 endif()

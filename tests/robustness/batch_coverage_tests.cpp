@@ -1,4 +1,4 @@
-// The batched exact core (framework/exact_raster_batch.h) against the one-triangle path: the same
+// The batched exact core (framework/exact/exact_raster_batch.h) against the one-triangle path: the same
 // runs of covered pixels, triangle by triangle and in the same order, on random and adversarial
 // lists (shared edges, slivers, degenerate, huge, beyond the guard band, NaN and infinite).
 #include <algorithm>

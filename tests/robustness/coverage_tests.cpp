@@ -1,4 +1,4 @@
-// Hard cases of triangle coverage for the exact core (framework/exact_raster.h), each with its
+// Hard cases of triangle coverage for the exact core (framework/exact/exact_raster.h), each with its
 // answer: docs/robustness.md lists them with the rule that decides each.
 #include <catch2/catch.hpp>
 #include <cmath>

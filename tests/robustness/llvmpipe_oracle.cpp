@@ -1,4 +1,4 @@
-// The exact core (framework/exact_raster.h) against Mesa's llvmpipe, pixel for pixel: thousands
+// The exact core (framework/exact/exact_raster.h) against Mesa's llvmpipe, pixel for pixel: thousands
 // of random triangles and hundreds of triangulated meshes with vertices on the 1/256-pixel grid
 // (so that snapping rounds nothing and no rounding tie arises), many with vertices and edges on
 // pixel centres (where the fill rule decides). Prints the pixels compared and the mismatches;

@@ -1,6 +1,6 @@
 #pragma once
 
-// Test helper: how many times the exact core (framework/exact_raster.h) covers each pixel, or
+// Test helper: how many times the exact core (framework/exact/exact_raster.h) covers each pixel, or
 // each sample, of a small image; and the count as text for failure messages.
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// computeBarycentric2D (framework/barycentric.h) at vertices and on edges, for ordinary and thin
+// computeBarycentric2D (framework/course/barycentric.h) at vertices and on edges, for ordinary and thin
 // triangles. Stated tolerance: 2^-22 (about 2.4e-7, two float steps at 1). At a vertex the
 // coordinates are (1, 0, 0) in some order, on an edge the opposite coordinate is 0, they sum to 1
 // and each is in [0, 1], all within the tolerance. The function works in double and rounds once to

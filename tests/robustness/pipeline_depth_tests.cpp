@@ -1,4 +1,4 @@
-// Depth: the float depth buffer with depth = (1 - z_ndc) / 2 (framework/viewport.h) and the
+// Depth: the float depth buffer with depth = (1 - z_ndc) / 2 (framework/course/viewport.h) and the
 // strict less-than test (docs/conventions.md: a fragment passes when its depth is less than the
 // stored one, so ties keep the earlier fragment). Two surfaces a distance delta apart keep their
 // order while delta is above the smallest separable distance, about 2^-24 d^2 / zNear at distance

@@ -1,4 +1,4 @@
-// Perspective-correct interpolation (framework/perspective_interpolation.h). An attribute is
+// Perspective-correct interpolation (framework/course/perspective_interpolation.h). An attribute is
 // affine on the triangle in view space, not on screen: half-way on screen between a vertex at
 // w = 1 (attribute 0) and one at w = 3 (attribute 1) the attribute is 0.25, not 0.5.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// raster_bench: the exact core (framework/exact_raster.h) against a naive per-pixel loop in the
+// raster_bench: the exact core (framework/exact/exact_raster.h) against a naive per-pixel loop in the
 // course skeleton's style and against Mesa's llvmpipe on one thread, on (a) two triangles
 // covering a 700 x 700 image and (b) 100 000 small triangles tiling it. Prints the median time of
 // each over repeated runs and the ratios; docs/performance.md records the figures.
@@ -100,7 +100,7 @@ struct depth_plane {
   float x0, y0, z0, dzdx, dzdy;
 };
 
-// The list's triangles set up four at a time (framework/exact_raster_batch.h).
+// The list's triangles set up four at a time (framework/exact/exact_raster_batch.h).
 void draw_exact(const std::vector<screen_triangle>& triangles, image& img) {
   rst::for_each_covered_pixel(triangles.data(), triangles.size(), size, size,
                               [&](size_t, int x, int y) { write_pixel(img, x, y); });

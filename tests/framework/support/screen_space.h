@@ -11,7 +11,7 @@
 // projection would give w = +1, which the near plane rejects as behind the camera), the near
 // plane becomes p.z <= 1, and the divide gives NDC = p. So we load NDC positions:
 //   ndc.x = 2 * sx / width - 1,  ndc.y = 2 * sy / height - 1,  ndc.z = 1 - 2 * depth,
-// the inverse of the viewport (framework/viewport.h). With power-of-two image sizes and screen
+// the inverse of the viewport (framework/course/viewport.h). With power-of-two image sizes and screen
 // coordinates that are multiples of 1/16 every step is exact in float, so a vertex put at
 // x = 10.5 reaches rasterize_triangle at exactly 10.5 and fill-rule ties stay ties.
 // (A public rasterizer::draw_screen_triangle(const Triangle&) would make this helper unnecessary.)

@@ -25,13 +25,13 @@ target_compile_definitions(grader_cli_tests PRIVATE
   HOSTILE_PROGRAM="$<TARGET_FILE:hostile_program>"
   KIT_ROOT="${KIT_ROOT}"
   GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json")
-add_dependencies(grader_cli_tests hostile_program kit_framework grader_runner)
+add_dependencies(grader_cli_tests hostile_program kit_course kit_exact kit_scene grader_runner)
 kit_catch_tests(grader_cli_tests PREFIX "grader/cli/" LABELS grader)
 
 # Whole gradings through build/bin/grader.
 add_executable(grader_grading_tests grading_tests.cpp grading_helpers.cpp gradescope_schema.cpp prairielearn_schema.cpp
   integrity_cache_tests.cpp integrity_descriptor_tests.cpp integrity_limits_tests.cpp integrity_link_tests.cpp
-  integrity_measure_tests.cpp integrity_mode_tests.cpp test_zip.cpp)
+  integrity_measure_tests.cpp integrity_mode_tests.cpp student_api_tests.cpp test_zip.cpp)
 find_package(ZLIB REQUIRED)  # test_zip.cpp
 target_link_libraries(grader_grading_tests PRIVATE grader_cli kit_catch_main ZLIB::ZLIB)
 target_compile_definitions(grader_grading_tests PRIVATE

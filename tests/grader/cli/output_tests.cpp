@@ -344,21 +344,21 @@ TEST_CASE("the reference cache's key changes with reference/, framework/, the dr
   // A miniature repository: the key reads these folders, the manifest and the framework archive.
   temp_dir dir("cache-key-test-");
   const fs::path root = dir.path();
-  for (const char* folder : {"reference/a2", "framework", "grader/drivers", "assignments/a2"}) {
+  for (const char* folder : {"reference/a2", "framework/course", "grader/drivers", "assignments/a2"}) {
     fs::create_directories(root / folder);
   }
   std::ofstream(root / "reference/a2/inside_triangle.cpp") << "// reference\n";
-  std::ofstream(root / "framework/rasterizer.h") << "// framework\n";
+  std::ofstream(root / "framework/course/rasterizer.h") << "// framework\n";
   std::ofstream(root / "grader/drivers/a2_driver.cpp") << "// driver\n";
   std::ofstream(root / "assignments/a2/a2.h") << "// header\n";
   std::ofstream(root / "assignments/a2/inside_triangle.cpp") << "// a stub (its object is cached too)\n";
   std::ofstream(root / "assignments/a2/main.cpp") << "// not a task file: not part of the key\n";
   std::ofstream(root / "manifest.json") << "{}";
-  std::ofstream(root / "libkit_framework.a") << "archive";
+  std::ofstream(root / "libkit_course.a") << "archive";
   manifest m;
   m.file = root / "manifest.json";
   m.root = root;
-  m.framework_archive = root / "libkit_framework.a";
+  m.framework_archive = root / "libkit_course.a";
   assignment_info a;
   a.name = "a2";
   a.tasks = {{"A2T1", "inside_triangle.cpp", ""}};
@@ -370,8 +370,8 @@ TEST_CASE("the reference cache's key changes with reference/, framework/, the dr
   std::ofstream(root / "assignments/a2/main.cpp") << "// the app changed\n";
   CHECK(reference_hash(m, "a2") == keys[0]);
   for (const char* file :
-       {"reference/a2/inside_triangle.cpp", "framework/rasterizer.h", "grader/drivers/a2_driver.cpp",
-        "assignments/a2/a2.h", "assignments/a2/inside_triangle.cpp", "manifest.json", "libkit_framework.a"}) {
+       {"reference/a2/inside_triangle.cpp", "framework/course/rasterizer.h", "grader/drivers/a2_driver.cpp",
+        "assignments/a2/a2.h", "assignments/a2/inside_triangle.cpp", "manifest.json", "libkit_course.a"}) {
     INFO(file);
     std::ofstream(root / file, std::ios::app) << "// changed\n";
     const std::string key = reference_hash(m, "a2");
