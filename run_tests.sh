@@ -26,7 +26,7 @@ Usage: ./run_tests.sh [--quick | --release | --sanitizers] [-L LABEL] [-j N]
   --release      Release only, every test; about 11 to 14 min warm
   --sanitizers   the sanitizer build only (ASan + UBSan, -O1 -g1); about 3.5 min warm
   -L LABEL       only the tests with CTest label LABEL (framework, reference, robustness, scene,
-                 effects, accuracy, grader, kit, apps, window, slow)
+                 effects, accuracy, grader, kit, apps, window, docs, slow)
   -j N           parallel jobs for the build and the tests (default: the number of cores)
   -h, --help     this text
 

@@ -10,7 +10,7 @@
 include(catch_tests.cmake)
 set(kit_test_areas framework reference robustness scene grader)
 if(NOT KIT_SANITIZE)
-  list(APPEND kit_test_areas apps kit effects accuracy)
+  list(APPEND kit_test_areas apps kit effects accuracy docs)
 endif()
 foreach(area IN LISTS kit_test_areas)
   add_subdirectory(${area})
