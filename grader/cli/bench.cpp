@@ -33,26 +33,8 @@ double timed(const std::vector<std::string>& argv, const std::string& what) {
 
 void write_reference_submission(const manifest& kit, const std::string& assignment, const fs::path& folder) {
   fs::create_directories(folder);
-  for (const task_file& task : kit.assignment(assignment).tasks) {
-    std::ifstream in(kit.reference(assignment, task.file));
-    std::ofstream out(folder / task.file);
-    for (std::string line; std::getline(in, line);) {
-      const size_t open = line.find("#include \"");
-      const size_t close = open == std::string::npos ? open : line.find('"', open + 10);
-      if (open == 0 && close != std::string::npos) {
-        const std::string header = line.substr(10, close - 10);
-        const fs::path local = kit.reference(assignment, header);
-        if (fs::exists(local) && !fs::exists(kit.stub(assignment, header))) {
-          std::ifstream h(local);
-          for (std::string l; std::getline(h, l);) {
-            if (l != "#pragma once") out << l << "\n";
-          }
-          continue;
-        }
-      }
-      out << line << "\n";
-    }
-  }
+  for (const task_file& task : kit.assignment(assignment).tasks)
+    fs::copy_file(kit.reference(assignment, task.file), folder / task.file, fs::copy_options::overwrite_existing);
 }
 
 int run_bench(const manifest& kit, const std::string& assignment, const fs::path& submission, int count,

@@ -12,8 +12,7 @@
 
 namespace grader {
 
-// The reference's task files as a student would hand them in: a header of reference/<a>/ that
-// students do not have (pixel_box.h) is written into the file that includes it.
+// The reference's task files as a student would hand them in (they use the student API only).
 void write_reference_submission(const manifest& kit, const std::string& assignment,
                                 const std::filesystem::path& folder);
 

@@ -433,8 +433,8 @@ TEST_CASE("hostile: flooding stdout is stopped at the output limit", "[grading][
 }
 
 TEST_CASE("hostile: including a reference file fails at compile time", "[grading][slow][hostile][no_asan]") {
-  const std::string relative = "#include \"../../reference/a2/pixel_box.h\"";
-  const std::string absolute = "#include \"" + (kit().root / "reference" / "a2" / "pixel_box.h").string() + "\"";
+  const std::string relative = "#include \"../../reference/a2/rasterize_triangle.cpp\"";
+  const std::string absolute = "#include \"" + (kit().root / "reference" / "a2" / "rasterize_triangle.cpp").string() + "\"";
   const std::string tests = "#include \"" + (kit().root / "grader" / "tests" / "a2" / "a2t1-cw.json").string() + "\"";
   if (bubblewrap_works()) {
     check_hostile(relative, "", expect::a2t1_does_not_compile, "No such file or directory");
