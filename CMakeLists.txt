@@ -68,4 +68,8 @@ add_subdirectory(grader)
 # package, which has reference/ but builds only the grader).
 if(KIT_HAS_REFERENCE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   add_subdirectory(tests)
+  # The benchmarks (commands, not tests), Release only: they measure with code in tests/.
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench AND NOT KIT_SANITIZE)
+    add_subdirectory(bench)
+  endif()
 endif()

@@ -3,9 +3,9 @@
 #                   patterns' coverage error on straight edges against published figures; the
 #                   error figures, heatmaps and error-time plots of the accuracy report; its ground
 #                   truth, renderers and filters against each other and the scene pipeline
+# kit_accuracy: the measuring code, used by these tests and by bench/accuracy_bench.
 add_library(kit_accuracy STATIC edge_sampling_error.cpp image_error.cpp error_time_plot.cpp screen_geometry.cpp
-                                ground_truth.cpp point_sampling.cpp post_filters.cpp quality_settings.cpp
-                                accuracy_report.cpp checker_texture.cpp)
+                                ground_truth.cpp point_sampling.cpp post_filters.cpp checker_texture.cpp)
 target_include_directories(kit_accuracy PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../robustness)
 target_link_libraries(kit_accuracy PUBLIC kit_effects)
 
@@ -15,8 +15,3 @@ target_link_libraries(accuracy_tests PRIVATE kit_accuracy kit_catch_main)
 target_compile_definitions(accuracy_tests PRIVATE KIT_SCENES_DIR="${KIT_ROOT}/scenes")
 kit_catch_tests(accuracy_tests PREFIX "accuracy/" LABELS accuracy)
 
-#   accuracy_bench  a command, not a test: every quality setting's error against the ground truth
-#                   beside its time, on the bundled stress scenes (docs/accuracy.md)
-add_executable(accuracy_bench accuracy_bench.cpp)
-target_link_libraries(accuracy_bench PRIVATE kit_accuracy)
-target_compile_definitions(accuracy_bench PRIVATE KIT_SCENES_DIR="${KIT_ROOT}/scenes" KIT_DOCS_DIR="${KIT_ROOT}/docs")

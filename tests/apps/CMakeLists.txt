@@ -111,9 +111,3 @@ if(TARGET a1_reference AND TARGET a2_reference AND TARGET a3_reference)
   # no_asan: the five A3 images take minutes under the sanitizers; the Release build checks them.
   set_tests_properties(apps.handout_images_up_to_date PROPERTIES LABELS "apps;no_asan")
 endif()
-
-# A3's frames per second per mode (docs/a3_performance.md): a command, not a test.
-if(TARGET a3_tasks_reference)
-  add_executable(a3_frame_rate a3_frame_rate.cpp)
-  target_link_libraries(a3_frame_rate PRIVATE a3_tasks_reference kit_scene kit_framework CLI11::CLI11)
-endif()

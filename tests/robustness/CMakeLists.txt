@@ -3,18 +3,18 @@
 #   robustness_coverage_tests   coverage by the exact core (framework/exact_raster.h), and the batched
 #                               core (exact_raster_batch.h) against the one-triangle path
 #   robustness/llvmpipe_oracle  the same coverage against Mesa's llvmpipe, pixel for pixel
-#   raster_bench                a benchmark command, not a test (docs/performance.md)
+# The benchmarks raster_bench and depth_precision (bench/) use this folder's random meshes, clock,
+# llvmpipe renderer and depth walls.
 add_executable(robustness_coverage_tests coverage_tests.cpp batch_coverage_tests.cpp)
 target_include_directories(robustness_coverage_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                              ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
 target_link_libraries(robustness_coverage_tests PRIVATE kit_framework kit_catch_main)
 kit_catch_tests(robustness_coverage_tests PREFIX "robustness/" LABELS robustness)
 
-# The llvmpipe oracle and the benchmarks: Release only (the oracle is no_asan, below; the
-# benchmarks are commands, not tests).
+# The llvmpipe oracle: Release only (it is no_asan, below).
 if(NOT KIT_SANITIZE)
   # Mesa's llvmpipe through EGL's surfaceless platform and OpenGL ES 2 (Debian: libegl-mesa0,
-  # libgl1-mesa-dri, libegl-dev, libgles-dev), for the oracle and the benchmark.
+  # libgl1-mesa-dri, libegl-dev, libgles-dev), for the oracle and bench/raster_bench.
   # (CMake's FindOpenGL knows GLES2 only from 3.27: pkg-config finds both.)
   find_package(PkgConfig)
   if(PkgConfig_FOUND)
@@ -33,14 +33,6 @@ if(NOT KIT_SANITIZE)
     target_link_libraries(robustness_llvmpipe_oracle PRIVATE kit_llvmpipe_renderer kit_framework)
     add_test(NAME robustness/llvmpipe_oracle COMMAND robustness_llvmpipe_oracle)
     set_tests_properties(robustness/llvmpipe_oracle PROPERTIES LABELS "robustness;no_asan" SKIP_RETURN_CODE 77)
-  endif()
-
-  add_executable(raster_bench raster_bench.cpp)
-  target_include_directories(raster_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(raster_bench PRIVATE kit_framework)
-  if(KIT_EGL_GLES_FOUND)
-    target_link_libraries(raster_bench PRIVATE kit_llvmpipe_renderer)
-    target_compile_definitions(raster_bench PRIVATE KIT_HAVE_LLVMPIPE)
   else()
     message(STATUS "EGL or OpenGL ES 2 not found: the llvmpipe oracle is skipped (Debian: libegl-dev libgles-dev)")
     add_test(NAME robustness/llvmpipe_oracle
@@ -65,11 +57,3 @@ target_include_directories(robustness_pipeline_tests PRIVATE ${CMAKE_CURRENT_SOU
 target_link_libraries(robustness_pipeline_tests PRIVATE a2_tasks_reference kit_framework kit_catch_main)
 kit_catch_tests(robustness_pipeline_tests PREFIX "robustness/" LABELS robustness)
 
-if(NOT KIT_SANITIZE)
-  #   depth_precision             a command, not a test: the smallest separable distance in the
-  #                               float depth buffer against the distance from the eye, as the
-  #                               tables of docs/robustness.md
-  add_executable(depth_precision depth_precision_main.cpp)
-  target_include_directories(depth_precision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../framework)
-  target_link_libraries(depth_precision PRIVATE a2_tasks_reference kit_framework)
-endif()
