@@ -63,8 +63,6 @@ void write_file_atomic(const fs::path& target, std::string_view content) {
   sync_folder(target.parent_path());
 }
 
-void copy_file_atomic(const fs::path& from, const fs::path& target) { write_file_atomic(target, read_file(from)); }
-
 std::string read_file(const fs::path& file) {
   // Close-on-exec: another thread may be starting a sandbox meanwhile.
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);

@@ -11,9 +11,6 @@ namespace grader {
 
 void write_file_atomic(const std::filesystem::path& target, std::string_view content);
 
-// The same for a file that already exists elsewhere (copied next to the target first).
-void copy_file_atomic(const std::filesystem::path& from, const std::filesystem::path& target);
-
 // Reads a whole file; throws std::runtime_error naming the file when it cannot.
 std::string read_file(const std::filesystem::path& file);
 
