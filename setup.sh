@@ -99,8 +99,13 @@ done_phase
 for line in "${written[@]}"; do echo "    $line"; done
 
 # The instructor's main job: grade the bundled sample submissions (grader/samples/<a>/: one
-# correct, one per classic mistake) against the hidden tests, resumably, and print the scores.
-for assignment in a0 a1 a2 a3; do
+# correct, one per classic mistake, which the grader overlays on correct/) against the hidden
+# tests, resumably, and print the scores. The assignments are the grader's (`grader list`: those
+# the build found in assignments/, CMake's KIT_ASSIGNMENTS).
+assignments=$(build/bin/grader list | sed -n 's/^\([^ :]*\): [0-9]* tests, .*/\1/p')
+[[ -n $assignments ]] || { echo "build/bin/grader list names no assignment" >&2; exit 1; }
+for assignment in $assignments; do
+  [[ -d grader/samples/$assignment ]] || continue
   phase "grading the sample submissions of $assignment (build/bin/grader batch $assignment grader/samples/$assignment --out out/grades/$assignment)"
   build/bin/grader batch "$assignment" "grader/samples/$assignment" --out "out/grades/$assignment" --jobs "$jobs" \
     >"out/grades.$assignment.txt" 2>>"$log"

@@ -111,3 +111,12 @@ if(TARGET a1_reference AND TARGET a2_reference AND TARGET a3_reference)
   # no_asan: the five A3 images take minutes under the sanitizers; the Release build checks them.
   set_tests_properties(apps.handout_images_up_to_date PROPERTIES LABELS "apps;no_asan")
 endif()
+
+# The assignment list is written once (the folders of assignments/, KIT_ASSIGNMENTS) and derived
+# everywhere else: setup.sh, the tests' CMake and C++.
+get_property(kit_assignments GLOBAL PROPERTY KIT_ASSIGNMENTS)
+list(JOIN kit_assignments " " kit_assignments)
+add_test(NAME apps.assignment_list_in_one_place
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/assignment_list_in_one_place.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:grader> "${kit_assignments}")
+set_tests_properties(apps.assignment_list_in_one_place PROPERTIES LABELS "apps" FAIL_REGULAR_EXPRESSION "FAILED")

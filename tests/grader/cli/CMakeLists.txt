@@ -51,7 +51,8 @@ kit_catch_tests(grader_grading_tests PREFIX "grader/cli/" LABELS grader TIMEOUT 
 
 # The handouts' rubric tables are what grader/rubrics and grader/tests say today (and each
 # rubric row's points are the sum of its tests').
-foreach(assignment a0 a1 a2 a3)
+get_property(kit_assignments GLOBAL PROPERTY KIT_ASSIGNMENTS)
+foreach(assignment IN LISTS kit_assignments)
   add_test(NAME grader.rubric_in_handout_${assignment}
            COMMAND grader --manifest ${CMAKE_BINARY_DIR}/grader/manifest.json rubric ${assignment}
                    --handout ${KIT_ROOT}/assignments/${assignment}/README.md --check)

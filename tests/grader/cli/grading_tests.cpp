@@ -42,7 +42,7 @@ using nlohmann::json;
 using namespace grading_test;
 
 TEST_CASE("grading: the reference's task files score full marks", "[grading][slow][no_asan]") {
-  for (const std::string a : {"a0", "a1", "a2", "a3"}) {
+  for (const auto& [a, assignment] : kit().assignments) {
     INFO(a);
     grader::temp_dir dir("grading-test-");
     const fs::path submission = dir.path() / "reference";
@@ -57,7 +57,7 @@ TEST_CASE("grading: the reference's task files score full marks", "[grading][slo
 }
 
 TEST_CASE("grading: the untouched stubs score nothing on any test and the grader does not fail", "[grading][slow][no_asan]") {
-  for (const std::string a : {"a0", "a1", "a2", "a3"}) {
+  for (const auto& [a, assignment] : kit().assignments) {
     INFO(a);
     grader::temp_dir dir("grading-test-");
     const graded g = grade(a, kit().root / "assignments" / a, dir.path() / "out");
@@ -82,7 +82,7 @@ TEST_CASE("grading: the untouched stubs score nothing on any test and the grader
 // The self-test: the public tests only, through the same grading; exit 0 exactly when all pass.
 TEST_CASE("selftest: the reference passes every public test, the stubs fail every one but the format's",
           "[grading][slow][selftest][no_asan]") {
-  for (const std::string a : {"a0", "a1", "a2", "a3"}) {
+  for (const auto& [a, assignment] : kit().assignments) {
     INFO(a);
     grader::temp_dir dir("selftest-test-");
     const fs::path submission = dir.path() / "reference";
@@ -201,7 +201,7 @@ promise read_promise(const fs::path& readme, const std::vector<std::string>& ids
 }  // namespace
 
 TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][slow][samples][no_asan]") {
-  for (const std::string a : {"a0", "a1", "a2", "a3"}) {
+  for (const auto& [a, assignment] : kit().assignments) {
     const fs::path samples = kit().root / "grader" / "samples" / a;
     if (!fs::is_directory(samples)) continue;
     // Test names (in results.json) to ids (in the README).

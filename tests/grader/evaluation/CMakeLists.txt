@@ -13,14 +13,18 @@ add_executable(grader_evaluation_tests
   sample_tests.cpp)
 target_include_directories(grader_evaluation_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(grader_evaluation_tests PRIVATE grader_evaluation kit_catch_main)
+# The assignments (KIT_ASSIGNMENTS) and their reference drivers, as "a0=<driver>,a1=<driver>,...".
+get_property(kit_assignments GLOBAL PROPERTY KIT_ASSIGNMENTS)
+set(reference_drivers "")
+foreach(assignment IN LISTS kit_assignments)
+  list(APPEND reference_drivers "${assignment}=$<TARGET_FILE:${assignment}_driver_reference>")
+  add_dependencies(grader_evaluation_tests ${assignment}_driver_reference)
+endforeach()
+list(JOIN reference_drivers "," reference_drivers)
 target_compile_definitions(grader_evaluation_tests PRIVATE
   GRADER_TESTS_DIR="${KIT_ROOT}/grader/tests"
   GRADER_SAMPLES_DIR="${KIT_ROOT}/grader/samples"
-  A0_DRIVER="$<TARGET_FILE:a0_driver_reference>"
-  A1_DRIVER="$<TARGET_FILE:a1_driver_reference>"
-  A2_DRIVER="$<TARGET_FILE:a2_driver_reference>"
-  A3_DRIVER="$<TARGET_FILE:a3_driver_reference>")
-add_dependencies(grader_evaluation_tests a0_driver_reference a1_driver_reference a2_driver_reference a3_driver_reference)
+  GRADER_REFERENCE_DRIVERS="${reference_drivers}")
 kit_catch_tests(grader_evaluation_tests PREFIX "grader/" LABELS grader)
 
 # The drivers' scene code with the reference tasks (a2_tasks_reference includes A1's).
