@@ -33,6 +33,7 @@ add_library(grader_cli STATIC
   result_table.cpp
   rubric.cpp
   results.cpp
+  sample_overlay.cpp
   sandbox.cpp
   seccomp_filter.cpp
   selftest.cpp

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "process.h"
+#include "sample_overlay.h"
 #include "temp_dir.h"
 
 extern char** environ;
@@ -84,7 +85,10 @@ int run_bench(const manifest& kit, const std::string& assignment, const fs::path
     char name[32];
     std::snprintf(name, sizeof(name), "student%02d", i + 1);
     if (fs::is_directory(source)) {
-      fs::copy(source, folder / name, fs::copy_options::recursive);
+      // A bundled sample is copied whole: its correct/ first (sample_overlay.h).
+      const fs::path base = sample_base(source, kit, kit.assignment(assignment));
+      if (!base.empty()) fs::copy(base, folder / name, fs::copy_options::recursive);
+      fs::copy(source, folder / name, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     } else {
       fs::copy_file(source, folder / (std::string(name) + source.extension().string()));
     }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "sample_overlay.h"
 #include "zip_archive.h"
 
 namespace grader {
@@ -75,7 +76,7 @@ staged_submission intake(const fs::path& submission, const manifest& kit, const 
   std::vector<found_file> files;
   fs::path root;
   if (fs::is_directory(status)) {
-    root = submission;
+    root = overlay_sample(submission, kit, assignment, scratch / "overlaid", staged.notes);
     files = walk(root);
   } else if (fs::is_regular_file(status) && is_zip(submission)) {
     root = scratch / "unzipped";

@@ -3,7 +3,8 @@
 // A submission (a folder, a .zip, or a single source file) into a staging folder holding exactly
 // the assignment's task files: each found in the submission is copied (by its name, wherever it
 // sits in the tree: the shallowest copy wins), each missing one is the untouched stub, and every
-// other file is listed as unknown and ignored.
+// other file is listed as unknown and ignored. A folder of the kit's own grader/samples/<a>/ is
+// read overlaid on its sibling correct/ (sample_overlay.h).
 
 #include <filesystem>
 #include <map>

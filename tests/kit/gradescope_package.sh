@@ -13,9 +13,10 @@
 #      (and GRADER_ALLOW_UNSAFE_SANDBOX=1, without which the grader refuses that mode), as in
 #      a container where bubblewrap cannot run: student code under a throwaway user id, which must
 #      still reach the headers and objects it compiles and links with;
-#   4. each sample of grader/samples/<a>/ is copied into <root>/submission and graded by
+#   4. each sample of grader/samples/<a>/ is copied into <root>/submission whole, as a student
+#      would upload it (correct/'s files, then the sample's over them), and graded by
 #      run_autograder; results.json's total and each test's name and score must equal those of
-#      `<build>/bin/grader grade` on the same sample;
+#      `<build>/bin/grader grade` on the sample's own folder (which the grader overlays on correct/);
 #   5. when grading times out, the grader fails on its own side (a broken test file) or is gone,
 #      run_autograder still writes results.json with score 0 and a message saying what went wrong.
 # The last line is PASSED or FAILED. It took 416 to 756 s on 2 busy cores, 336 to 595 s of it
@@ -137,7 +138,9 @@ for sample in "${samples[@]}"; do
   name=$(basename "$sample")
   begin "sample $name: run_autograder against grader grade"
   start=$SECONDS
-  grade_here "$sample"
+  rm -rf "$work/whole" && mkdir -p "$work/whole"
+  cp -r "$repo/grader/samples/$assignment/correct"/. "$sample"/. "$work/whole/"
+  grade_here "$work/whole"
   echo "run_autograder: $((SECONDS - start)) s"
   if [[ $as_root -eq 1 ]]; then
     grep -q 'sandbox (rlimits mode[);]' "$root/results/results.json" || fail "the grading did not run in the rlimits mode"

@@ -219,6 +219,10 @@ TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][
       const promise p = read_promise(entry.path() / "README.md", ids);
       grader::temp_dir dir("grading-test-");
       const graded g = grade(a, entry.path(), dir.path() / "out");
+      // A mistake sample holds only the file it changes: the grader overlays it on correct/.
+      const bool overlaid = g.results["output"].get<std::string>().find("Submission: overlaid on grader/samples/" + a +
+                                                                         "/correct\n") != std::string::npos;
+      CHECK(overlaid == (sample != "correct"));
       for (const json& t : g.results["tests"]) {
         const std::string id = id_of[t["name"]];
         INFO(id << ": " << t["output"]);

@@ -239,3 +239,63 @@ TEST_CASE("intake: a submission that does not exist is a usage error", "[intake]
   intake_run run;
   CHECK_THROWS_AS(run(run.dir.path() / "nobody"), std::invalid_argument);
 }
+
+// The kit's own samples (grader/samples/<a>/<mistake>/) hold only the files they change: intake
+// stages the sibling correct/ under them (sample_overlay.h). The same folder anywhere else is a
+// student's, and is never overlaid.
+TEST_CASE("intake: a sample of the kit's grader/samples/ is overlaid on correct/, the same folder elsewhere is not",
+          "[intake][samples]") {
+  const fs::path samples = kit().root / "grader" / "samples" / "a2";
+  const fs::path sample = samples / "half_pixel_off";
+  const auto correct = [&](const std::string& file) { return grader::read_file(samples / "correct" / file); };
+  // The sample: its README and the one file it changes.
+  REQUIRE(fs::exists(sample / "rasterize_triangle.cpp"));
+  REQUIRE_FALSE(fs::exists(sample / "inside_triangle.cpp"));
+  REQUIRE_FALSE(fs::exists(sample / "rasterize_triangle_msaa.cpp"));
+  const std::string changed = grader::read_file(sample / "rasterize_triangle.cpp");
+  REQUIRE(changed != correct("rasterize_triangle.cpp"));
+  const auto not_overlaid = [](const staged_submission& s) {
+    for (const std::string& note : s.notes) CHECK(note.find("overlaid") == std::string::npos);
+  };
+  {
+    intake_run run;
+    const staged_submission s = run(sample);
+    CHECK(grader::read_file(run.staging / "rasterize_triangle.cpp") == changed);
+    CHECK(grader::read_file(run.staging / "inside_triangle.cpp") == correct("inside_triangle.cpp"));
+    CHECK(grader::read_file(run.staging / "rasterize_triangle_msaa.cpp") == correct("rasterize_triangle_msaa.cpp"));
+    CHECK(s.missing_files.empty());
+    CHECK(s.unknown_files == std::vector<std::string>{"README.md"});
+    REQUIRE_FALSE(s.notes.empty());
+    CHECK(s.notes[0] == "overlaid on grader/samples/a2/correct");
+  }
+  {
+    // The same path spelled another way is the same folder.
+    intake_run run;
+    const staged_submission s = run(samples / ".." / "a2" / "half_pixel_off" / "");
+    REQUIRE_FALSE(s.notes.empty());
+    CHECK(s.notes[0] == "overlaid on grader/samples/a2/correct");
+  }
+  {
+    // A copy outside grader/samples/: the stubs for what it lacks.
+    intake_run run;
+    const fs::path copy = run.dir.path() / "half_pixel_off";
+    fs::copy(sample, copy, fs::copy_options::recursive);
+    const staged_submission s = run(copy);
+    CHECK(grader::read_file(run.staging / "rasterize_triangle.cpp") == changed);
+    CHECK(grader::read_file(run.staging / "inside_triangle.cpp") == stub("inside_triangle.cpp"));
+    CHECK(s.missing_files == std::vector<std::string>{"inside_triangle.cpp", "rasterize_triangle_msaa.cpp"});
+    not_overlaid(s);
+  }
+  {
+    // correct/ itself is no overlay, nor a sample graded as another assignment.
+    intake_run run;
+    const staged_submission s = run(samples / "correct");
+    CHECK(s.missing_files.empty());
+    not_overlaid(s);
+    intake_run other;
+    const staged_submission as_a1 = grader::intake(sample, kit(), kit().assignment("a1"), other.staging, other.scratch,
+                                                   grader::sandbox::instance());
+    CHECK(as_a1.missing_files.size() == kit().assignment("a1").tasks.size());
+    not_overlaid(as_a1);
+  }
+}

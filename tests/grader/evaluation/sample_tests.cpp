@@ -1,6 +1,7 @@
 // The bundled sample submissions (grader/samples/<a>/<name>/): each folder holds a README that
-// says what it should lose ("It should lose ..."), and task files only. What each sample scores
-// through the whole grader, against its README, is tests/grader/cli/grading_tests.cpp's.
+// says what it should lose ("It should lose ..."), and task files only; a mistake sample only the
+// files it changes (the grader overlays it on correct/, grader/cli/sample_overlay.h). What each
+// sample scores through the whole grader, against its README, is tests/grader/cli/grading_tests.cpp's.
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <sstream>
@@ -28,4 +29,27 @@ TEST_CASE("every sample folder has a README that says what it loses, and only ta
       }
     }
   CHECK(samples >= 4);
+}
+
+TEST_CASE("a mistake sample holds only the task files it changes from correct/", "[grader][samples]") {
+  for (const std::string& a : assignments()) {
+    const fs::path samples = fs::path(GRADER_SAMPLES_DIR) / a;
+    REQUIRE(fs::is_directory(samples / "correct"));
+    for (const auto& entry : fs::directory_iterator(samples)) {
+      if (entry.path().filename() == "correct") continue;
+      INFO(a << "/" << entry.path().filename().string());
+      size_t changed = 0;
+      for (const auto& file : fs::directory_iterator(entry.path())) {
+        const std::string f = file.path().filename().string();
+        if (f == "README.md") continue;
+        INFO(f);
+        std::ostringstream mine, correct;
+        mine << std::ifstream(file.path()).rdbuf();
+        correct << std::ifstream(samples / "correct" / f).rdbuf();
+        CHECK(mine.str() != correct.str());  // a file identical to correct/'s is left out
+        ++changed;
+      }
+      CHECK(changed >= 1);
+    }
+  }
 }
