@@ -114,7 +114,7 @@ function(kit_assignment name)
   endforeach()
 endfunction()
 
-# kit_grader_manifest(<file>): what the grader (grader/cli/manifest.h) needs to know about the
+# kit_grader_manifest(<file>): what the grader (grader/common/manifest.h) needs to know about the
 # build, written at generate time: every assignment with its task files and their task ids (from
 # the first "// A2T1: ..." line of each stub), its upstream assignments and include folders, and
 # how to compile a student's task file and link a driver like the kit does (compiler, flags, the

@@ -1,5 +1,5 @@
 #include "batch.h"
-#include "points_text.h"
+#include "common/points_text.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -13,13 +13,13 @@
 #include <set>
 #include <stdexcept>
 
-#include "atomic_file.h"
-#include "grade.h"
-#include "gradebook.h"
-#include "job_pool.h"
-#include "results.h"
-#include "submission_output.h"
-#include "temp_dir.h"
+#include "common/atomic_file.h"
+#include "grading/grade.h"
+#include "results/gradebook.h"
+#include "common/job_pool.h"
+#include "results/scoring.h"
+#include "grading/submission_output.h"
+#include "common/temp_dir.h"
 
 namespace grader {
 namespace fs = std::filesystem;

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "manifest.h"
-#include "sandbox.h"
-#include "test_selection.h"
+#include "common/manifest.h"
+#include "sandbox/sandbox.h"
+#include "grading/test_selection.h"
 
 namespace grader {
 

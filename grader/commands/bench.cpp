@@ -6,8 +6,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "process.h"
-#include "temp_dir.h"
+#include "sandbox/process.h"
+#include "common/temp_dir.h"
 
 extern char** environ;
 

@@ -8,7 +8,7 @@
 #include <ostream>
 #include <string>
 
-#include "manifest.h"
+#include "common/manifest.h"
 
 namespace grader {
 

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "grade.h"
-#include "points_text.h"
-#include "result_table.h"
-#include "submission_output.h"
-#include "temp_dir.h"
-#include "test_selection.h"
+#include "grading/grade.h"
+#include "common/points_text.h"
+#include "results/result_table.h"
+#include "grading/submission_output.h"
+#include "common/temp_dir.h"
+#include "grading/test_selection.h"
 
 namespace grader {
 namespace fs = std::filesystem;

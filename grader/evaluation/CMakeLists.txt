@@ -1,9 +1,9 @@
-# grader_evaluation: the trusted side of grading. Test files (../test_spec.cpp), reading a driver's
+# grader_evaluation: the trusted side of grading. Test files (test_spec.cpp), reading a driver's
 # outputs (and the student kit's, gzip-compressed with zlib), the metrics, the classic mistakes and
 # the feedback (messages, ASCII rasters, PNG triples, PNGs written with zlib).
 find_package(ZLIB REQUIRED)
 add_library(grader_evaluation STATIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/../test_spec.cpp
+  test_spec.cpp
   functions.cpp
   outputs.cpp
   gzip_file.cpp

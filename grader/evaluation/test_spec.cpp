@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "drivers/scene_test_input.h"
-#include "evaluation/functions.h"
+#include "functions.h"
 #include "scene_loader.h"
 
 namespace grader {

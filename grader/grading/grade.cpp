@@ -11,11 +11,11 @@
 #include <mutex>
 #include <set>
 
-#include "driver_batch.h"
+#include "sandbox/driver_batch.h"
 #include "intake.h"
-#include "job_pool.h"
-#include "symbols.h"
-#include "temp_dir.h"
+#include "common/job_pool.h"
+#include "toolchain/symbols.h"
+#include "common/temp_dir.h"
 #include "zip_archive.h"
 
 namespace grader {

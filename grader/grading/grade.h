@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "compile.h"
-#include "evaluation.h"
-#include "grading_result.h"
-#include "manifest.h"
+#include "toolchain/compile.h"
+#include "evaluation/evaluation.h"
+#include "results/grading_result.h"
+#include "common/manifest.h"
 #include "reference_cache.h"
-#include "sandbox.h"
-#include "test_spec.h"
+#include "sandbox/sandbox.h"
+#include "evaluation/test_spec.h"
 
 namespace grader {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "manifest.h"
-#include "sandbox.h"
+#include "common/manifest.h"
+#include "sandbox/sandbox.h"
 
 namespace grader {
 

@@ -12,13 +12,13 @@
 #include <iostream>
 #include <mutex>
 
-#include "atomic_file.h"
-#include "content_hash.h"
-#include "driver_batch.h"
-#include "job_pool.h"
-#include "precompiled_header.h"
-#include "symbols.h"
-#include "temp_dir.h"
+#include "common/atomic_file.h"
+#include "common/content_hash.h"
+#include "sandbox/driver_batch.h"
+#include "common/job_pool.h"
+#include "toolchain/precompiled_header.h"
+#include "toolchain/symbols.h"
+#include "common/temp_dir.h"
 
 namespace grader {
 namespace fs = std::filesystem;

@@ -23,9 +23,9 @@
 #include <string>
 #include <vector>
 
-#include "compile.h"
-#include "manifest.h"
-#include "sandbox.h"
+#include "toolchain/compile.h"
+#include "common/manifest.h"
+#include "sandbox/sandbox.h"
 
 namespace grader {
 

@@ -4,9 +4,9 @@
 
 #include <atomic>
 
-#include "report.h"
-#include "results.h"
-#include "temp_dir.h"
+#include "results/report.h"
+#include "results/scoring.h"
+#include "common/temp_dir.h"
 
 namespace grader {
 namespace fs = std::filesystem;

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "grade.h"
-#include "results.h"
+#include "results/scoring.h"
 
 namespace grader {
 

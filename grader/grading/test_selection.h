@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "grade.h"
-#include "manifest.h"
-#include "test_spec.h"
+#include "common/manifest.h"
+#include "evaluation/test_spec.h"
 
 namespace grader {
 

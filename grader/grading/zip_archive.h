@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sandbox.h"
+#include "sandbox/sandbox.h"
 
 namespace grader {
 

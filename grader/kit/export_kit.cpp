@@ -3,12 +3,12 @@
 #include <set>
 #include <stdexcept>
 
-#include "atomic_file.h"
-#include "driver_run.h"
+#include "common/atomic_file.h"
+#include "sandbox/driver_run.h"
 #include "evaluation/gzip_file.h"
-#include "grade.h"
-#include "reference_cache.h"
-#include "temp_dir.h"
+#include "grading/grade.h"
+#include "grading/reference_cache.h"
+#include "common/temp_dir.h"
 
 namespace grader {
 namespace fs = std::filesystem;

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "kit_scan.h"
-#include "manifest.h"
-#include "sandbox.h"
+#include "common/manifest.h"
+#include "sandbox/sandbox.h"
 
 namespace grader {
 

@@ -4,11 +4,11 @@
 
 #include <stdexcept>
 
-#include "atomic_file.h"
+#include "common/atomic_file.h"
 #include "export_kit.h"
-#include "grade.h"
-#include "process.h"
-#include "temp_dir.h"
+#include "grading/grade.h"
+#include "sandbox/process.h"
+#include "common/temp_dir.h"
 
 namespace grader {
 namespace fs = std::filesystem;

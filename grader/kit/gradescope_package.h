@@ -22,7 +22,7 @@
 #include <filesystem>
 #include <string>
 
-#include "manifest.h"
+#include "common/manifest.h"
 
 namespace grader {
 

@@ -4,8 +4,8 @@
 #include <cctype>
 #include <set>
 
-#include "atomic_file.h"
-#include "content_hash.h"
+#include "common/atomic_file.h"
+#include "common/content_hash.h"
 #include "evaluation/gzip_file.h"
 
 namespace grader {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "manifest.h"
+#include "common/manifest.h"
 
 namespace grader {
 

@@ -6,8 +6,8 @@
 #include <map>
 #include <sstream>
 
-#include "evaluation.h"
-#include "points_text.h"
+#include "evaluation/evaluation.h"
+#include "common/points_text.h"
 
 namespace grader {
 namespace fs = std::filesystem;

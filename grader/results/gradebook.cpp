@@ -1,12 +1,12 @@
 #include "gradebook.h"
-#include "points_text.h"
+#include "common/points_text.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace grader {
 namespace fs = std::filesystem;

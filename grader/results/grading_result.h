@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "evaluation.h"
-#include "test_spec.h"
+#include "evaluation/evaluation.h"
+#include "evaluation/test_spec.h"
 
 namespace grader {
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "atomic_file.h"
-#include "points_text.h"
+#include "common/atomic_file.h"
+#include "common/points_text.h"
 #include "report.h"
-#include "results.h"
+#include "scoring.h"
 
 namespace grader {
 namespace fs = std::filesystem;

@@ -1,13 +1,13 @@
 #include "report.h"
-#include "points_text.h"
+#include "common/points_text.h"
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
-#include "atomic_file.h"
-#include "results.h"
+#include "common/atomic_file.h"
+#include "scoring.h"
 
 namespace grader {
 namespace fs = std::filesystem;

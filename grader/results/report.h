@@ -9,7 +9,7 @@
 #include <string>
 
 #include "grading_result.h"
-#include "manifest.h"
+#include "common/manifest.h"
 
 namespace grader {
 

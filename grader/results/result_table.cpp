@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <iomanip>
 
-#include "points_text.h"
-#include "results.h"
+#include "common/points_text.h"
+#include "scoring.h"
 
 namespace grader {
 

@@ -1,10 +1,10 @@
-#include "results.h"
+#include "scoring.h"
 
 #include <cmath>
 #include <map>
 
-#include "atomic_file.h"
-#include "evaluation.h"
+#include "common/atomic_file.h"
+#include "evaluation/evaluation.h"
 #include "prairielearn_results.h"
 
 namespace grader {

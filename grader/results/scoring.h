@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grading_result.h"
-#include "manifest.h"
+#include "common/manifest.h"
 
 namespace grader {
 

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "atomic_file.h"
+#include "common/atomic_file.h"
 #include "batch_plan.h"
-#include "temp_dir.h"
+#include "common/temp_dir.h"
 
 namespace grader {
 namespace fs = std::filesystem;

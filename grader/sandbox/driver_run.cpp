@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "atomic_file.h"
+#include "common/atomic_file.h"
 #include "output_folder.h"
-#include "temp_dir.h"
+#include "common/temp_dir.h"
 
 namespace grader {
 namespace fs = std::filesystem;

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.h"
-#include "process.h"
+#include "common/atomic_file.h"
+#include "sandbox/process.h"
 
 namespace grader {
 namespace fs = std::filesystem;

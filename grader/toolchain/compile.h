@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "manifest.h"
+#include "common/manifest.h"
 #include "precompiled_header.h"
-#include "sandbox.h"
+#include "sandbox/sandbox.h"
 
 namespace grader {
 

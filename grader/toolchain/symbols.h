@@ -8,7 +8,7 @@
 #include <set>
 #include <string>
 
-#include "sandbox.h"
+#include "sandbox/sandbox.h"
 
 namespace grader {
 

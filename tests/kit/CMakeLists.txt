@@ -7,7 +7,7 @@
 find_package(nlohmann_json 3 REQUIRED)  # imported targets are per directory
 
 add_executable(kit_export_tests kit_export_tests.cpp)
-target_link_libraries(kit_export_tests PRIVATE grader_cli grader_evaluation kit_catch_main)
+target_link_libraries(kit_export_tests PRIVATE grader_commands kit_catch_main)
 # KIT_MODE_BUILD_DIR: where the kit-mode grader keeps its cache (headers, driver objects), kept
 # between runs like the build's own grader-cache.
 target_compile_definitions(kit_export_tests PRIVATE GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json"

@@ -15,16 +15,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "atomic_file.h"
-#include "driver_run.h"
-#include "export_kit.h"
-#include "grade.h"
+#include "common/atomic_file.h"
+#include "sandbox/driver_run.h"
+#include "kit/export_kit.h"
+#include "grading/grade.h"
 #include "gzip_file.h"
-#include "kit_scan.h"
-#include "manifest.h"
-#include "reference_cache.h"
-#include "selftest.h"
-#include "temp_dir.h"
+#include "kit/kit_scan.h"
+#include "common/manifest.h"
+#include "grading/reference_cache.h"
+#include "commands/selftest.h"
+#include "common/temp_dir.h"
 
 namespace fs = std::filesystem;
 

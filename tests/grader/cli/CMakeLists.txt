@@ -1,39 +1,14 @@
-# Tests of the grader's infrastructure (label "grader"): intake, zips, the sandbox against
-# hostile programs, results.json against Gradescope's format, report, gradebook, atomic writes;
-# and, with build/bin/grader, whole gradings: hostile submissions, samples, batch resume.
-
+# Whole gradings through build/bin/grader (label "grader"): hostile submissions, the samples,
+# the integrity of the reference cache and the link plan, batch resume.
 find_package(nlohmann_json 3 REQUIRED)  # imported targets are per directory
 
-# A program that misbehaves on purpose. Built without the sanitizers, whose shadow memory would
-# not fit the sandbox's address-space limit.
-add_executable(hostile_program hostile_program.cpp)
-target_compile_options(hostile_program PRIVATE -fno-sanitize=all)
-target_link_options(hostile_program PRIVATE -fno-sanitize=all)
-target_link_libraries(hostile_program PRIVATE nlohmann_json::nlohmann_json)
-
-add_executable(grader_cli_tests
-  driver_batch_tests.cpp
-  gradescope_schema.cpp
-  intake_tests.cpp
-  limits_tests.cpp
-  output_tests.cpp
-  prairielearn_schema.cpp
-  sandbox_tests.cpp
-  test_zip.cpp)
-target_link_libraries(grader_cli_tests PRIVATE grader_cli grader_evaluation kit_catch_main)
-target_compile_definitions(grader_cli_tests PRIVATE
-  HOSTILE_PROGRAM="$<TARGET_FILE:hostile_program>"
-  KIT_ROOT="${KIT_ROOT}"
-  GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json")
-add_dependencies(grader_cli_tests hostile_program kit_framework grader_runner)
-kit_catch_tests(grader_cli_tests PREFIX "grader/cli/" LABELS grader)
-
 # Whole gradings through build/bin/grader.
-add_executable(grader_grading_tests grading_tests.cpp grading_helpers.cpp gradescope_schema.cpp prairielearn_schema.cpp
-  integrity_cache_tests.cpp integrity_descriptor_tests.cpp integrity_limits_tests.cpp integrity_link_tests.cpp
-  integrity_measure_tests.cpp integrity_mode_tests.cpp test_zip.cpp)
+add_executable(grader_grading_tests grading_tests.cpp grading_helpers.cpp ../results/gradescope_schema.cpp
+  ../results/prairielearn_schema.cpp integrity_cache_tests.cpp integrity_descriptor_tests.cpp integrity_limits_tests.cpp
+  integrity_link_tests.cpp integrity_measure_tests.cpp integrity_mode_tests.cpp ../grading/test_zip.cpp)
+target_include_directories(grader_grading_tests PRIVATE ../results ../grading)
 find_package(ZLIB REQUIRED)  # test_zip.cpp
-target_link_libraries(grader_grading_tests PRIVATE grader_cli kit_catch_main ZLIB::ZLIB)
+target_link_libraries(grader_grading_tests PRIVATE grader_commands kit_catch_main ZLIB::ZLIB)
 target_compile_definitions(grader_grading_tests PRIVATE
   GRADER_EXE="$<TARGET_FILE:grader>"
   GRADER_MANIFEST="${CMAKE_BINARY_DIR}/grader/manifest.json")

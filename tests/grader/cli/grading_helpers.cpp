@@ -3,12 +3,12 @@
 #include <catch2/catch.hpp>
 #include <fstream>
 
-#include "atomic_file.h"
+#include "common/atomic_file.h"
 #include "gradescope_schema.h"
-#include "landlock.h"
-#include "bench.h"
-#include "temp_dir.h"
-#include "sandbox.h"
+#include "sandbox/landlock.h"
+#include "commands/bench.h"
+#include "common/temp_dir.h"
+#include "sandbox/sandbox.h"
 
 extern char** environ;
 

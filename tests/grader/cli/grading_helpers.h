@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "manifest.h"
-#include "process.h"
+#include "common/manifest.h"
+#include "sandbox/process.h"
 
 namespace grading_test {
 

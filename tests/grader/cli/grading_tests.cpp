@@ -23,16 +23,16 @@
 #include <set>
 #include <thread>
 
-#include "atomic_file.h"
+#include "common/atomic_file.h"
 #include "grading_helpers.h"
-#include "bench.h"
+#include "commands/bench.h"
 #include "gradescope_schema.h"
-#include "landlock.h"
+#include "sandbox/landlock.h"
 #include "prairielearn_schema.h"
-#include "manifest.h"
-#include "process.h"
-#include "sandbox.h"
-#include "temp_dir.h"
+#include "common/manifest.h"
+#include "sandbox/process.h"
+#include "sandbox/sandbox.h"
+#include "common/temp_dir.h"
 
 extern char** environ;
 

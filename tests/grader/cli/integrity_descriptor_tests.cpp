@@ -11,10 +11,10 @@
 #include <catch2/catch.hpp>
 #include <fstream>
 
-#include "atomic_file.h"
-#include "bench.h"
+#include "common/atomic_file.h"
+#include "commands/bench.h"
 #include "grading_helpers.h"
-#include "temp_dir.h"
+#include "common/temp_dir.h"
 
 using namespace grading_test;
 

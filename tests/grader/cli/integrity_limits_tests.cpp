@@ -5,10 +5,10 @@
 #include <catch2/catch.hpp>
 #include <fstream>
 
-#include "atomic_file.h"
-#include "cgroup.h"
+#include "common/atomic_file.h"
+#include "sandbox/cgroup.h"
 #include "grading_helpers.h"
-#include "temp_dir.h"
+#include "common/temp_dir.h"
 #include "test_zip.h"
 
 using namespace grading_test;

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "grading_helpers.h"
-#include "bench.h"
-#include "temp_dir.h"
+#include "commands/bench.h"
+#include "common/temp_dir.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

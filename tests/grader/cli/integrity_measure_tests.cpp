@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "bench.h"
+#include "commands/bench.h"
 #include "grading_helpers.h"
-#include "temp_dir.h"
+#include "common/temp_dir.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "grading_helpers.h"
-#include "temp_dir.h"
+#include "common/temp_dir.h"
 
 using namespace grading_test;
 

@@ -8,13 +8,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "atomic_file.h"
-#include "intake.h"
-#include "manifest.h"
-#include "sandbox.h"
-#include "temp_dir.h"
+#include "common/atomic_file.h"
+#include "grading/intake.h"
+#include "common/manifest.h"
+#include "sandbox/sandbox.h"
+#include "common/temp_dir.h"
 #include "test_zip.h"
-#include "zip_archive.h"
+#include "grading/zip_archive.h"
 
 namespace fs = std::filesystem;
 using grader::staged_submission;

@@ -6,17 +6,17 @@
 #include <fstream>
 #include <thread>
 
-#include "atomic_file.h"
-#include "content_hash.h"
-#include "gradebook.h"
+#include "common/atomic_file.h"
+#include "common/content_hash.h"
+#include "results/gradebook.h"
 #include "gradescope_schema.h"
-#include "manifest.h"
-#include "prairielearn_results.h"
+#include "common/manifest.h"
+#include "results/prairielearn_results.h"
 #include "prairielearn_schema.h"
-#include "reference_cache.h"
-#include "report.h"
-#include "results.h"
-#include "temp_dir.h"
+#include "grading/reference_cache.h"
+#include "results/report.h"
+#include "results/scoring.h"
+#include "common/temp_dir.h"
 
 namespace fs = std::filesystem;
 using namespace grader;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "driver_batch.h"
-#include "sandbox.h"
+#include "sandbox/driver_batch.h"
+#include "sandbox/sandbox.h"
 
 namespace batch_test {
 

@@ -4,11 +4,11 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "atomic_file.h"
+#include "common/atomic_file.h"
 #include "batch_test_support.h"
-#include "driver_batch.h"
-#include "sandbox.h"
-#include "temp_dir.h"
+#include "sandbox/driver_batch.h"
+#include "sandbox/sandbox.h"
+#include "common/temp_dir.h"
 
 namespace fs = std::filesystem;
 using namespace batch_test;

@@ -9,13 +9,13 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 
-#include "cgroup.h"
+#include "sandbox/cgroup.h"
 #include "batch_test_support.h"
-#include "driver_batch.h"
-#include "sandbox.h"
-#include "temp_dir.h"
+#include "sandbox/driver_batch.h"
+#include "sandbox/sandbox.h"
+#include "common/temp_dir.h"
 #include "test_zip.h"
-#include "zip_archive.h"
+#include "grading/zip_archive.h"
 
 namespace fs = std::filesystem;
 using namespace batch_test;

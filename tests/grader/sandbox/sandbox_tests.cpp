@@ -13,10 +13,10 @@
 #include <random>
 #include <thread>
 
-#include "landlock.h"
-#include "process.h"
-#include "sandbox.h"
-#include "temp_dir.h"
+#include "sandbox/landlock.h"
+#include "sandbox/process.h"
+#include "sandbox/sandbox.h"
+#include "common/temp_dir.h"
 
 namespace fs = std::filesystem;
 using grader::sandbox;

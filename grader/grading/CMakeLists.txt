@@ -1,0 +1,11 @@
+# grader_grading: grading one submission (docs/grader.md, "Data flow"): intake, the reference
+# side built once and cached, the student's compile, the link plan, the sandboxed runs and the
+# trusted evaluation, into results (results/).
+add_library(grader_grading STATIC
+  grade.cpp
+  intake.cpp
+  reference_cache.cpp
+  submission_output.cpp
+  test_selection.cpp
+  zip_archive.cpp)
+target_link_libraries(grader_grading PUBLIC grader_toolchain grader_results grader_evaluation)

@@ -1,0 +1,7 @@
+# grader_toolchain: compiling task files and linking drivers in the sandbox as the kit does,
+# precompiled headers, and the symbol tables of objects.
+add_library(grader_toolchain STATIC
+  compile.cpp
+  precompiled_header.cpp
+  symbols.cpp)
+target_link_libraries(grader_toolchain PUBLIC grader_sandbox)
