@@ -49,10 +49,10 @@ int run_selftest(const manifest& kit, const selftest_options& options, const san
   print_result_table(out, shown, assignment, out_dir);
 
   size_t passed = 0;
-  for (const test_result& t : r.tests) passed += t.status == "passed";
+  for (const test_result& t : r.tests) passed += t.status == test_status::passed;
   const bool all_passed = passed == r.tests.size();
   for (const test_result& t : r.tests) {
-    if (t.status == "passed") continue;
+    if (t.status == test_status::passed) continue;
     out << "\nFAILED " << t.spec.id << ": " << t.spec.name << "\n" << indented(t.output);
   }
   out << "\n" << passed << " of " << r.tests.size() << " public tests passed.";

@@ -16,6 +16,7 @@
 #include "common/job_pool.h"
 #include "toolchain/symbols.h"
 #include "common/temp_dir.h"
+#include "results/scoring.h"
 #include "zip_archive.h"
 
 namespace grader {
@@ -63,26 +64,6 @@ std::string excerpt(const std::string& text, size_t max_bytes, bool truncated) {
   return cut;
 }
 
-test_result failed(const test_spec& spec, const std::string& output) {
-  test_result t;
-  t.spec = spec;
-  t.status = "failed";
-  t.output = output;
-  return t;
-}
-
-test_result scored(const test_spec& spec, const evaluation& e) {
-  test_result r;
-  r.spec = spec;
-  const double fraction = std::isfinite(e.fraction) ? std::clamp(e.fraction, 0.0, 1.0) : 0.0;
-  r.score = std::round(fraction * spec.points * 1e4) / 1e4;
-  r.status = fraction >= 1 - 1e-9 ? "passed" : "failed";
-  r.output = e.message;
-  r.mistake = e.mistake;
-  r.images = e.images;
-  return r;
-}
-
 // A test's result from its run: what went wrong in it, or the comparison of its outputs in `out`.
 // `note` says which of the student's files the variant linked beyond those the test names.
 test_result scored_run(const prepared_test& t, const driver_run& run, const fs::path& out, const std::string& note,
@@ -91,7 +72,7 @@ test_result scored_run(const prepared_test& t, const driver_run& run, const fs::
     throw grader_fault("the test " + t.spec.id + " could not be run: " + run.outcome.describe());
   }
   if (!run.outcome.ok()) {
-    test_result r = failed(t.spec, "Your code " + run.outcome.sentence() + (note.empty() ? "" : "\n" + note));
+    test_result r = failed_test(t.spec, "Your code " + run.outcome.sentence() + (note.empty() ? "" : "\n" + note));
     if (!run.outcome.err.empty()) {
       r.output += "\nIt wrote to stderr:\n" + excerpt(run.outcome.err, 2000, run.outcome.err_truncated);
     }
@@ -112,7 +93,7 @@ test_result scored_run(const prepared_test& t, const driver_run& run, const fs::
     e.fraction = 0;
     e.message = std::string("The grader could not evaluate this test's outputs: ") + error.what();
   }
-  test_result r = scored(t.spec, e);
+  test_result r = scored_test(t.spec, e);
   r.wall_s = run.outcome.wall_s;
   r.cpu_s = run.outcome.cpu_s;
   if (e.mistake) {
@@ -247,7 +228,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   } catch (const submission_error& e) {
     result.unreadable = e.what();
     result.build_log = "The submission could not be read: " + result.unreadable;
-    for (const prepared_test& t : context.tests) result.tests.push_back(failed(t.spec, result.build_log));
+    for (const prepared_test& t : context.tests) result.tests.push_back(failed_test(t.spec, result.build_log));
     result.execution_time = seconds_since(start);
     return result;
   }
@@ -485,7 +466,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
     const prepared_test& t = context.tests[i];
     if (t.build) {
       const evaluation e = evaluate_build(t.spec, build_ok, result.build_log, nothing_submitted ? result.missing_files : none);
-      result.tests[i] = scored(t.spec, e);
+      result.tests[i] = scored_test(t.spec, e);
       continue;
     }
     const size_t which = variant_of.at(t.student_files);
@@ -500,15 +481,15 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
         text = "This test could not run: the kit links your own files for the tasks a test does not name (the "
                "grader links the reference's), and one of them does not compile.\n" + kit_link_failures;
       }
-      result.tests[i] = failed(t.spec, text);
+      result.tests[i] = failed_test(t.spec, text);
       continue;
     }
     if (!v.unlinkable.empty()) {
-      result.tests[i] = failed(t.spec, v.unlinkable);
+      result.tests[i] = failed_test(t.spec, v.unlinkable);
       continue;
     }
     if (!v.linked.ok) {
-      result.tests[i] = failed(t.spec, "The test's driver could not be linked with your " + join(v.files, ", ") +
+      result.tests[i] = failed_test(t.spec, "The test's driver could not be linked with your " + join(v.files, ", ") +
                                            ", so this test could not run:\n" + v.linked.log);
       continue;
     }

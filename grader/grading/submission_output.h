@@ -8,7 +8,7 @@
 #include <string>
 
 #include "grade.h"
-#include "results/scoring.h"
+#include "results/results_file.h"
 
 namespace grader {
 

@@ -3,8 +3,10 @@
 # the gradebook and the table printed after a grading.
 add_library(grader_results STATIC
   gradebook.cpp
+  gradescope_results.cpp
   prairielearn_results.cpp
   report.cpp
   result_table.cpp
+  results_file.cpp
   scoring.cpp)
 target_link_libraries(grader_results PUBLIC grader_common grader_evaluation)

@@ -10,10 +10,15 @@
 
 namespace grader {
 
+enum class test_status { failed, passed };  // passed: full score
+
+// "passed" or "failed", as every output writes it.
+inline const char* to_string(test_status status) { return status == test_status::passed ? "passed" : "failed"; }
+
 struct test_result {
   test_spec spec;
-  double score = 0;      // points earned
-  std::string status;    // "passed" (full score) or "failed"
+  double score = 0;  // points earned
+  test_status status = test_status::failed;
   std::string output;    // the feedback a student reads (run failures say what happened)
   std::optional<std::string> mistake;
   std::vector<image_triple> images;

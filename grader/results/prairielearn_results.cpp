@@ -23,7 +23,7 @@ double score_fraction(const grading_result& result) {
   const double max = max_points(result), total = total_score(result);
   if (max <= 0) {
     bool all_passed = true;
-    for (const test_result& t : result.tests) all_passed = all_passed && t.status == "passed";
+    for (const test_result& t : result.tests) all_passed = all_passed && t.status == test_status::passed;
     return all_passed ? 1 : 0;
   }
   return std::clamp(std::round(total / max * 1e6) / 1e6, 0.0, 1.0);
@@ -66,7 +66,7 @@ nlohmann::json test_images(const test_result& t, std::size_t& budget, int& left_
 std::string test_message(const test_result& t) {
   if (t.spec.visibility != visibility::visible)
     return "A " + to_string(t.spec.visibility) + " test: only its score is shown.";
-  if (t.status == "passed") return "Passed.";
+  if (t.status == test_status::passed) return "Passed.";
   if (t.mistake) return "Failed: classic mistake recognised: " + *t.mistake + ".";
   return "Failed.";
 }

@@ -123,15 +123,15 @@ std::string report_html(const grading_result& result, const assignment_info& ass
     if (t.spec.visibility != visibility::visible) {
       html << "<span class=badge>" << html_escape(to_string(t.spec.visibility)) << " on Gradescope</span>";
     }
-    html << "</td><td class=num>" << points_text(t.score) << " / " << points_text(t.spec.points) << "</td><td class=" << t.status
-         << ">" << t.status << "</td></tr>\n";
+    html << "</td><td class=num>" << points_text(t.score) << " / " << points_text(t.spec.points) << "</td><td class=" << to_string(t.status)
+         << ">" << to_string(t.status) << "</td></tr>\n";
   }
   html << "</table>\n";
 
   for (size_t i = 0; i < result.tests.size(); ++i) {
     const test_result& t = result.tests[i];
     html << "<h2 id=\"test-" << i << "\">" << numbers[i] << " " << html_escape(t.spec.name)
-         << " <span class=" << t.status << ">" << points_text(t.score) << " / " << points_text(t.spec.points) << "</span></h2>\n";
+         << " <span class=" << to_string(t.status) << ">" << points_text(t.score) << " / " << points_text(t.spec.points) << "</span></h2>\n";
     if (t.spec.visibility == visibility::hidden) {
       // As on Gradescope, a hidden test shows nothing of its input or feedback to students; the
       // instructor finds it in results.json.

@@ -16,7 +16,7 @@ void print_result_table(std::ostream& os, const grading_result& r, const assignm
   for (size_t i = 0; i < r.tests.size(); ++i) {
     const test_result& t = r.tests[i];
     os << std::left << std::setw(6) << numbers[i] << std::right << std::setw(6) << score_text(t.score) << " / "
-       << std::left << std::setw(5) << points_text(t.spec.points) << std::setw(7) << t.status << t.spec.name;
+       << std::left << std::setw(5) << points_text(t.spec.points) << std::setw(7) << to_string(t.status) << t.spec.name;
     if (t.mistake) os << "  [" << *t.mistake << "]";
     os << "\n";
   }

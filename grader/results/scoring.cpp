@@ -1,13 +1,32 @@
 #include "scoring.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "common/atomic_file.h"
-#include "evaluation/evaluation.h"
-#include "prairielearn_results.h"
-
 namespace grader {
+
+double round_points(double points) { return std::round(points * 1e4) / 1e4; }
+
+test_result scored_test(const test_spec& spec, const evaluation& e) {
+  test_result r;
+  r.spec = spec;
+  const double fraction = std::isfinite(e.fraction) ? std::clamp(e.fraction, 0.0, 1.0) : 0.0;
+  r.score = round_points(fraction * spec.points);
+  r.status = fraction >= 1 - 1e-9 ? test_status::passed : test_status::failed;
+  r.output = e.message;
+  r.mistake = e.mistake;
+  r.images = e.images;
+  return r;
+}
+
+test_result failed_test(const test_spec& spec, const std::string& output) {
+  test_result t;
+  t.spec = spec;
+  t.status = test_status::failed;
+  t.output = output;
+  return t;
+}
 
 std::vector<std::string> test_numbers(const grading_result& result, const assignment_info& assignment) {
   std::map<size_t, int> seen;
@@ -39,7 +58,7 @@ double max_points(const grading_result& result) {
 double total_score(const grading_result& result) {
   double score = 0;
   for (const test_result& t : result.tests) score += t.score;
-  return std::round(score * 1e4) / 1e4;
+  return round_points(score);
 }
 
 std::string submission_summary(const grading_result& result) {
@@ -62,38 +81,6 @@ std::string submission_summary(const grading_result& result) {
   text += "\nYour code was compiled and run in a sandbox (" + result.sandbox + " mode" +
           (result.sandbox_limits.empty() ? "" : "; limits: " + result.sandbox_limits) + ").";
   return text;
-}
-
-nlohmann::json results_json(const grading_result& result, const assignment_info& assignment) {
-  const std::vector<std::string> numbers = test_numbers(result, assignment);
-  nlohmann::json tests = nlohmann::json::array();
-  double total = 0;
-  for (size_t i = 0; i < result.tests.size(); ++i) {
-    const test_result& t = result.tests[i];
-    nlohmann::json tags = t.spec.tasks;
-    if (t.mistake) tags.push_back("mistake:" + *t.mistake);
-    total += t.score;
-    tests.push_back({{"name", t.spec.name},
-                     {"number", numbers[i]},
-                     {"score", t.score},
-                     {"max_score", t.spec.points},
-                     {"status", t.status == "passed" ? "passed" : "failed"},
-                     {"output", t.output},
-                     {"visibility", to_string(t.spec.visibility)},
-                     {"tags", tags}});
-  }
-  return {{"score", std::round(total * 1e4) / 1e4}, {"execution_time", std::round(result.execution_time * 100) / 100},
-          {"output", submission_summary(result)},   {"visibility", "visible"},
-          {"stdout_visibility", "hidden"},          {"tests", tests}};
-}
-
-void write_results(const std::filesystem::path& out, const grading_result& result, const assignment_info& assignment,
-                   results_format format) {
-  const nlohmann::json results = format == results_format::prairielearn ? prairielearn_results_json(result, assignment)
-                                                                        : results_json(result, assignment);
-  // Text from student programs may hold invalid UTF-8: replaced, never a failure.
-  write_file_atomic(out / "results.json",
-                    results.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace grader

@@ -15,6 +15,8 @@
 #include "prairielearn_schema.h"
 #include "grading/reference_cache.h"
 #include "results/report.h"
+#include "results/gradescope_results.h"
+#include "results/results_file.h"
 #include "results/scoring.h"
 #include "common/temp_dir.h"
 
@@ -52,18 +54,18 @@ grading_result sample_result(const fs::path& image) {
   test_result passed;
   passed.spec = spec("a2t1-ccw", "A2T1 points inside", "A2T1", 2, visibility::visible);
   passed.score = 2;
-  passed.status = "passed";
+  passed.status = test_status::passed;
   passed.output = "All 14 points right.";
   test_result failed;
   failed.spec = spec("a2t2-thin", "A2T2 thin <triangles> & \"slivers\"", "A2T2", 3, visibility::after_published);
   failed.score = 1.5;
-  failed.status = "failed";
+  failed.status = test_status::failed;
   failed.output = "12 pixels missing <script>alert(1)</script>\n\xff\xfe invalid UTF-8 from a student's stderr";
   failed.mistake = "depth_reversed";
   failed.images = {{image, image, image}};
   test_result other;
   other.spec = spec("a2t2-small", "A2T2 small", "A2T2", 2, visibility::hidden);
-  other.status = "failed";
+  other.status = test_status::failed;
   other.output = "the hidden input: a triangle at (3.25, 7.5)";
   r.tests = {passed, failed, other};
   return r;
@@ -175,7 +177,7 @@ TEST_CASE("results.json for PrairieLearn: bonus points never lift the score abov
   bonus.spec = spec("a2t2-extra", "A2T2 extra", "A2T2", 4, visibility::visible);
   bonus.spec.bonus = true;
   bonus.score = 4;
-  bonus.status = "passed";
+  bonus.status = test_status::passed;
   r.tests.push_back(bonus);  // 7.5 points of 7 possible
   const nlohmann::json j = prairielearn_results_json(r, a2());
   CHECK(prairielearn_schema_errors(j, max_points(r)).empty());
@@ -201,7 +203,7 @@ TEST_CASE("results.json for PrairieLearn: images within the size budget, the res
   for (int i = 0; i < 6; ++i) {
     test_result t;
     t.spec = spec("a2t2-" + std::to_string(i), "A2T2 picture " + std::to_string(i), "A2T2", 1, visibility::visible);
-    t.status = "failed";
+    t.status = test_status::failed;
     t.images = {{big, big, big}};
     r.tests.push_back(t);
   }
