@@ -3,9 +3,13 @@
 # trusted evaluation, into results (results/).
 add_library(grader_grading STATIC
   grade.cpp
+  grading_context.cpp
   intake.cpp
+  link_plan.cpp
   reference_cache.cpp
+  student_build.cpp
   submission_output.cpp
+  test_runs.cpp
   test_selection.cpp
   zip_archive.cpp)
 target_link_libraries(grader_grading PUBLIC grader_toolchain grader_results grader_evaluation)

@@ -1,59 +1,18 @@
 #pragma once
 
-// Grading one submission end to end (docs/grader.md, "Data flow"): intake, sandboxed compile of
-// the student's task files, one driver per variant (the tasks a test names from the student,
-// every other task file from the reference), a sandboxed run per test, and evaluate() on the
-// trusted side. The reference side (grading_context) is prepared once and shared by every
-// submission of a batch.
+// Grading one submission end to end (docs/grader.md, "Data flow"), as a sequence of stages:
+// intake, the sandboxed compile of the student's task files (student_build.h), one driver per
+// variant (link_plan.h: the tasks a test names from the student, every other task file from the
+// reference), the sandboxed runs in batches and evaluate() on the trusted side (test_runs.h). The
+// reference side (grading_context.h) is prepared once and shared by every submission of a batch.
 
 #include <filesystem>
-#include <functional>
-#include <map>
-#include <ostream>
 #include <string>
-#include <vector>
 
-#include "toolchain/compile.h"
-#include "evaluation/evaluation.h"
+#include "grading_context.h"
 #include "results/grading_result.h"
-#include "common/manifest.h"
-#include "reference_cache.h"
-#include "sandbox/sandbox.h"
-#include "evaluation/test_spec.h"
 
 namespace grader {
-
-struct prepared_test {
-  test_spec spec;
-  bool build = false;                      // a "build" test: scored by evaluate_build(), no driver runs
-  std::vector<std::string> student_files;  // the assignment's task files the test takes from the student
-  std::filesystem::path expected;          // the reference's outputs
-  std::vector<mistake_model> mistakes;
-  std::vector<std::filesystem::path> mistake_outs;  // per mistake: the reference's outputs, or empty
-};
-
-struct grading_context {
-  const manifest* kit = nullptr;
-  const assignment_info* assignment = nullptr;
-  const sandbox* box = nullptr;
-  toolchain tools;
-  reference_build reference;
-  std::vector<prepared_test> tests;
-};
-
-// The assignment's tests: grader/tests/<a>/ (when it exists) plus the extra folders, in that order.
-std::vector<test_spec> load_assignment_tests(const manifest& kit, const std::string& assignment,
-                                             const std::vector<std::filesystem::path>& extra_test_dirs);
-
-// Which of the loaded tests to grade (all of them when empty).
-using test_filter = std::function<bool(const test_spec&)>;
-
-// Loads the tests (grader/tests/<a>/ plus extra folders; those `keep` accepts), builds the
-// reference side and runs it on every test input and mistake model that is not cached yet. Throws
-// spec_error for a bad test file or when no test is left, grader_fault when the reference side fails.
-grading_context prepare_grading(const manifest& kit, const std::string& assignment,
-                                const std::vector<std::filesystem::path>& extra_test_dirs, int jobs, const sandbox& box,
-                                std::ostream* log, const test_filter& selected = {});
 
 // Grades `submission`; images go into image_dir. Never throws for anything the submission does
 // (that is a result); throws std::invalid_argument when it does not exist.
