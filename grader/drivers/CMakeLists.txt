@@ -10,7 +10,7 @@
 #                         assignments/<a> and its upstream ones (a2: assignments/a2, assignments/a1),
 #                         framework/, grader/drivers/; no compile definitions.
 #   <a>_driver_reference  the driver with every task from reference/: it makes the expected outputs.
-# A submission's drivers are linked by the grader itself (grader/cli/compile.h), not here.
+# A submission's drivers are linked by the grader itself (grader/toolchain/compile.h), not here.
 
 # The assignments the build has (the Gradescope package has one and those upstream of it).
 get_property(GRADER_ASSIGNMENTS GLOBAL PROPERTY KIT_ASSIGNMENTS)

@@ -1,8 +1,8 @@
 #pragma once
 
 // Files in gzip's format (zlib): the student kit ships the reference's large expected outputs
-// compressed (grader/cli/export_kit.h), the grader reads them back (outputs.h) and the kit's scan
-// looks inside them (grader/cli/kit_scan.h). Inflating is bounded: a file that would inflate past
+// compressed (grader/kit/export_kit.h), the grader reads them back (outputs.h) and the kit's scan
+// looks inside them (grader/kit/kit_scan.h). Inflating is bounded: a file that would inflate past
 // the bound (a decompression bomb) or is not one whole gzip stream is an error naming the file.
 
 #include <cstddef>

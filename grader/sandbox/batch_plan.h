@@ -1,6 +1,6 @@
 #pragma once
 
-// What the grader and its runner (grader/cli/runner.cpp) exchange through a batch's folder,
+// What the grader and its runner (grader/sandbox/runner.cpp) exchange through a batch's folder,
 // which the runner reaches as its fd 3 and no test can reach at all:
 //   plan.json              {"argv": [...], "input": "/job/input.json", "out": "/job/out",
 //                           "scratch": ["/job", "/tmp"], "memory_events": "/run/memory.events",

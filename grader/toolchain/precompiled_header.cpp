@@ -6,7 +6,7 @@ namespace grader {
 
 std::string pch_text(const std::vector<std::string>& includes) {
   std::string text =
-      "// Precompiled for the grader's compiles of task files (grader/cli/precompiled_header.h).\n"
+      "// Precompiled for the grader's compiles of task files (grader/toolchain/precompiled_header.h).\n"
       "#include <Eigen/Dense>\n#include <algorithm>\n#include <array>\n#include <cmath>\n#include <functional>\n"
       "#include <map>\n#include <string>\n#include <tuple>\n#include <vector>\n";
   for (const std::string& header : includes) text += "#include \"" + header + "\"\n";
