@@ -88,58 +88,63 @@ std::vector<batch_entry> list_submissions(const fs::path& folder) {
   return entries;
 }
 
-int run_batch(const manifest& kit, const batch_options& options, const sandbox& box, std::ostream& out,
-              std::ostream& log) {
-  if (!fs::is_directory(options.folder)) {
-    throw std::invalid_argument("no such folder of submissions: " + options.folder.string());
-  }
-  const fs::path folder = fs::canonical(options.folder);
+namespace {
+
+using clock = std::chrono::steady_clock;
+
+double seconds_since(clock::time_point start) { return std::chrono::duration<double>(clock::now() - start).count(); }
+
+// The results folder, created, with a killed run's leftovers removed; not inside the submissions'.
+fs::path results_folder(const batch_options& options, const fs::path& folder) {
   make_folder(options.out);
   const fs::path results = fs::canonical(options.out);
   if (results == folder || results.string().rfind(folder.string() + "/", 0) == 0) {
     throw std::invalid_argument("--out must not be inside the folder of submissions");
   }
   remove_leftovers(results);
+  return results;
+}
 
-  const std::vector<batch_entry> entries = list_submissions(folder);
+// The submissions to grade: those without results.json (every one with --force).
+std::vector<size_t> pending_submissions(const std::vector<batch_entry>& entries, const fs::path& results, bool force) {
   std::vector<size_t> pending;
   for (size_t i = 0; i < entries.size(); ++i) {
-    if (options.force || !fs::exists(results / entries[i].name / "results.json")) pending.push_back(i);
+    if (force || !fs::exists(results / entries[i].name / "results.json")) pending.push_back(i);
   }
-  log << "grader batch: " << entries.size() << " submissions in " << folder.string() << ", "
-      << entries.size() - pending.size() << " already graded" << (options.force ? "" : " (--force grades them again)")
-      << ", " << pending.size() << " to grade with " << options.jobs << " job(s)\n";
+  return pending;
+}
 
-  const grading_context context =
-      prepare_grading(kit, options.assignment, options.test_dirs, options.jobs, box, &log,
-                      selection_filter(options.selection, kit, options.assignment, options.test_dirs));
-  std::vector<test_spec> tests;
-  for (const prepared_test& t : context.tests) tests.push_back(t.spec);
-  const double max = max_points(tests);
+// Grades one submission into <results>/<name>/: the line the log shows for it.
+std::string grade_entry(const grading_context& context, const batch_entry& entry, const fs::path& results,
+                        const fs::path& work, double max) {
+  const auto began = clock::now();
+  const fs::path target = results / entry.name;
+  if (!fs::exists(target / "results.json")) {
+    std::error_code error;
+    fs::remove_all(target, error);  // a half-graded folder of a killed run
+  }
+  const grading_result r = grade_into(context, entry.path, entry.path.filename().string(), target, work, 1);
+  const double score = total_score(r);
+  char seconds[32];
+  std::snprintf(seconds, sizeof(seconds), "%.1f s", seconds_since(began));
+  return entry.name + ": " + score_text(score) + " / " + points_text(max) + " (" + seconds +
+         (r.build_ok ? "" : ", build errors") + ")";
+}
 
+// Grades the pending submissions, `jobs` at once; the grader's errors, one line each.
+std::vector<std::string> grade_pending(const grading_context& context, const std::vector<batch_entry>& entries,
+                                       const std::vector<size_t>& pending, const fs::path& results, double max,
+                                       int jobs, std::ostream& log) {
   const std::unique_ptr<temp_dir> work_dir = make_work_dir();
   const fs::path work = work_dir->path();
   std::mutex print;
   size_t done = 0;
   std::vector<std::string> errors;
-  const auto start = std::chrono::steady_clock::now();
-  parallel_for(pending.size(), options.jobs, [&](size_t k) {
+  parallel_for(pending.size(), jobs, [&](size_t k) {
     const batch_entry& entry = entries[pending[k]];
-    const auto began = std::chrono::steady_clock::now();
     std::string line;
     try {
-      const fs::path target = results / entry.name;
-      if (!fs::exists(target / "results.json")) {
-        std::error_code error;
-        fs::remove_all(target, error);  // a half-graded folder of a killed run
-      }
-      const grading_result r = grade_into(context, entry.path, entry.path.filename().string(), target, work, 1);
-      const double score = total_score(r);
-      char seconds[32];
-      std::snprintf(seconds, sizeof(seconds), "%.1f s",
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count());
-      line = entry.name + ": " + score_text(score) + " / " + points_text(max) + " (" + seconds +
-             (r.build_ok ? "" : ", build errors") + ")";
+      line = grade_entry(context, entry, results, work, max);
     } catch (const std::exception& e) {
       line = entry.name + ": GRADER ERROR: " + e.what();
       std::lock_guard<std::mutex> lock(print);
@@ -149,11 +154,12 @@ int run_batch(const manifest& kit, const batch_options& options, const sandbox& 
     ++done;
     log << "[" << done << "/" << pending.size() << "] " << line << "\n" << std::flush;
   });
-  std::vector<std::string> names;
-  for (const batch_entry& e : entries) names.push_back(e.name);
-  const std::vector<gradebook_row> rows = read_gradebook(results, names, tests);
-  write_file_atomic(results / "gradebook.csv", gradebook_csv(rows, tests));
+  return errors;
+}
 
+// The score table of every submission of the folder, and the mean of those graded.
+void print_scores(const std::vector<gradebook_row>& rows, const std::vector<std::string>& names, double max,
+                  const fs::path& results, clock::time_point start, std::ostream& out) {
   size_t width = 10;
   for (const std::string& n : names) width = std::max(width, n.size());
   out << std::left << std::setw(int(width)) << "submission"
@@ -177,8 +183,38 @@ int run_batch(const manifest& kit, const batch_options& options, const sandbox& 
   char mean[64];
   std::snprintf(mean, sizeof(mean), "%.2f", graded ? sum / double(graded) : 0.0);
   out << graded << " of " << rows.size() << " graded, mean " << mean << " / " << points_text(max) << "; "
-      << (results / "gradebook.csv").string() << "; " << std::fixed << std::setprecision(1)
-      << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+      << (results / "gradebook.csv").string() << "; " << std::fixed << std::setprecision(1) << seconds_since(start)
+      << " s\n";
+}
+
+}  // namespace
+
+int run_batch(const manifest& kit, const batch_options& options, const sandbox& box, std::ostream& out,
+              std::ostream& log) {
+  if (!fs::is_directory(options.folder)) {
+    throw std::invalid_argument("no such folder of submissions: " + options.folder.string());
+  }
+  const fs::path folder = fs::canonical(options.folder);
+  const fs::path results = results_folder(options, folder);
+  const std::vector<batch_entry> entries = list_submissions(folder);
+  const std::vector<size_t> pending = pending_submissions(entries, results, options.force);
+  log << "grader batch: " << entries.size() << " submissions in " << folder.string() << ", "
+      << entries.size() - pending.size() << " already graded" << (options.force ? "" : " (--force grades them again)")
+      << ", " << pending.size() << " to grade with " << options.jobs << " job(s)\n";
+
+  const grading_context context =
+      prepare_grading(kit, options.assignment, options.test_dirs, options.jobs, box, &log,
+                      selection_filter(options.selection, kit, options.assignment, options.test_dirs));
+  std::vector<test_spec> tests;
+  for (const prepared_test& t : context.tests) tests.push_back(t.spec);
+  const double max = max_points(tests);
+  const auto start = clock::now();
+  const std::vector<std::string> errors = grade_pending(context, entries, pending, results, max, options.jobs, log);
+  std::vector<std::string> names;
+  for (const batch_entry& e : entries) names.push_back(e.name);
+  const std::vector<gradebook_row> rows = read_gradebook(results, names, tests);
+  write_file_atomic(results / "gradebook.csv", gradebook_csv(rows, tests));
+  print_scores(rows, names, max, results, start, out);
   for (const std::string& e : errors) log << e << "\n";
   return errors.empty() ? 0 : 3;
 }
