@@ -11,7 +11,7 @@
 #                         framework/course/ and the engine folders of framework/, grader/drivers/;
 #                         no compile definitions.
 #   <a>_driver_reference  the driver with every task from reference/: it makes the expected outputs.
-# A submission's drivers are linked by the grader itself (grader/cli/compile.h), not here.
+# A submission's drivers are linked by the grader itself (grader/toolchain/compile.h), not here.
 
 # The assignments the build has (the Gradescope package has one and those upstream of it).
 get_property(GRADER_ASSIGNMENTS GLOBAL PROPERTY KIT_ASSIGNMENTS)

@@ -6,10 +6,10 @@
 #include <fstream>
 #include <set>
 
-#include "bench.h"
+#include "commands/bench.h"
 #include "grading_helpers.h"
-#include "process.h"
-#include "temp_dir.h"
+#include "sandbox/process.h"
+#include "common/temp_dir.h"
 
 using namespace grading_test;
 

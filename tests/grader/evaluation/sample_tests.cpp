@@ -1,6 +1,6 @@
 // The bundled sample submissions (grader/samples/<a>/<name>/): each folder holds a README that
 // says what it should lose ("It should lose ..."), and task files only; a mistake sample only the
-// files it changes (the grader overlays it on correct/, grader/cli/sample_overlay.h). What each
+// files it changes (the grader overlays it on correct/, grader/grading/sample_overlay.h). What each
 // sample scores through the whole grader, against its README, is tests/grader/cli/grading_tests.cpp's.
 #include <catch2/catch.hpp>
 #include <fstream>

@@ -1,0 +1,171 @@
+#include "export_kit.h"
+
+#include <set>
+#include <stdexcept>
+
+#include "common/atomic_file.h"
+#include "sandbox/driver_run.h"
+#include "evaluation/gzip_file.h"
+#include "grading/grade.h"
+#include "grading/reference_cache.h"
+#include "common/temp_dir.h"
+
+namespace grader {
+namespace fs = std::filesystem;
+
+namespace {
+
+// What the build takes from the repository (the grader's sources build in kit mode without
+// reference/), and the Debian packages' installer that setup.sh runs first; the Gradescope
+// package takes the same (gradescope_package.h).
+const std::vector<std::string> build_files = {"CMakeLists.txt", "install_missing_packages.sh"};
+const std::vector<std::string> build_trees = {"framework", "assignments", "grader"};
+// What the kit takes besides, and besides the public tests and their expected outputs.
+const std::vector<std::string> kit_files = {"setup.sh", ".gitignore"};
+const std::vector<std::string> kit_trees = {"scenes", "docs/accuracy"};
+// The handouts link accuracy.md (and its figures in docs/accuracy/), scenes.md links effects.md.
+const std::vector<std::string> kit_docs = {"students.md", "conventions.md", "scenes.md", "course_defects.md",
+                                           "accuracy.md", "effects.md"};
+// Inside the trees: what is instructors' only (grader/tests/ is exported test by test, below;
+// grader/gradescope/ holds the Gradescope package's scripts).
+const std::vector<std::string> left_out = {"grader/tests", "grader/samples", "grader/expected", "grader/kit_readme.md",
+                                           "grader/gradescope", "grader/kit_selftest_workflow.yml"};
+// The kit's front page (the repository's README.md is the instructor's).
+constexpr const char* kit_readme = "grader/kit_readme.md";
+// The GitHub Actions workflow of the kit (docs/instructors.md, "GitHub Classroom"): its matrix
+// placeholder becomes the assignments that have public tests.
+constexpr const char* kit_workflow = "grader/kit_selftest_workflow.yml";
+constexpr const char* kit_workflow_placeholder = "KIT_ASSIGNMENTS";
+
+bool is_left_out(const std::string& relative) {
+  for (const std::string& path : left_out) {
+    if (relative == path || relative.rfind(path + "/", 0) == 0) return true;
+  }
+  return false;
+}
+
+void list_files(const fs::path& root, const std::vector<std::string>& names, const std::vector<std::string>& trees,
+                std::vector<std::string>& files) {
+  for (const std::string& file : names) {
+    if (fs::exists(root / file)) files.push_back(file);
+  }
+  for (const std::string& tree : trees) {
+    const std::vector<std::string> in_tree = tree_files(root, tree);
+    files.insert(files.end(), in_tree.begin(), in_tree.end());
+  }
+}
+
+// The reference's outputs `from` into grader/expected/<a>/<id>/<key>/; their hashes are public.
+// The float buffers (color.f32, ...) go gzip-compressed (the grader reads either, outputs.h):
+// raw they were 62.8 of the kit's 66.5 MB, mostly background, and compress some 550-fold.
+// output.json stays as it is.
+void ship_outputs(const fs::path& from, const fs::path& to, std::set<std::string>& shipped) {
+  make_folder(to);
+  for (const auto& entry : fs::directory_iterator(from)) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path target = to / entry.path().filename();
+    if (entry.path().extension() == ".f32") {
+      write_gzip_copy(entry.path(), gzip_name(target));
+    } else {
+      copy_into(entry.path(), target);
+    }
+    shipped.insert(file_content_hash(entry.path()));
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> tree_files(const fs::path& root, const std::string& tree) {
+  std::vector<std::string> files;
+  for (auto it = fs::recursive_directory_iterator(root / tree); it != fs::recursive_directory_iterator(); ++it) {
+    const std::string relative = fs::relative(it->path(), root).generic_string();
+    if (it->path().filename().string().rfind(".", 0) == 0 || is_left_out(relative)) {
+      if (it->is_directory()) it.disable_recursion_pending();
+      continue;
+    }
+    if (!it->is_symlink() && it->is_regular_file()) files.push_back(relative);
+  }
+  return files;
+}
+
+void copy_into(const fs::path& from, const fs::path& to) {
+  make_folder(to.parent_path());
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+}
+
+std::vector<std::string> build_source_files(const fs::path& root) {
+  std::vector<std::string> files;
+  list_files(root, build_files, build_trees, files);
+  return files;
+}
+
+kit_export export_kit(const manifest& kit, const fs::path& dir, int jobs, const sandbox& box, std::ostream* log) {
+  if (!kit.has_reference)
+    throw std::invalid_argument("export-kit runs in the instructor's repository (this build has no reference/)");
+  std::error_code error;
+  if (fs::exists(dir, error) && !fs::is_empty(dir, error))
+    throw std::invalid_argument("export-kit: " + dir.string() + " is not empty");
+  kit_export result;
+  result.dir = dir;
+  make_folder(dir);
+
+  std::vector<std::string> files = build_source_files(kit.root);
+  list_files(kit.root, kit_files, kit_trees, files);
+  for (const std::string& file : files) copy_into(kit.root / file, dir / file);
+  for (const std::string& doc : kit_docs) copy_into(kit.root / "docs" / doc, dir / "docs" / doc);
+  copy_into(kit.root / kit_readme, dir / "README.md");
+
+  // The public tests with the reference's outputs for them and their mistake models; what the
+  // hidden ones are, for the scan.
+  std::set<std::string> shipped;
+  for (const auto& [name, a] : kit.assignments) {
+    if (load_assignment_tests(kit, name, {}).empty()) {
+      if (log) *log << "grader: " << name << " has no tests (" << kit.tests_dir(name).string() << "): none exported\n";
+      continue;
+    }
+    const grading_context context = prepare_grading(kit, name, {}, jobs, box, log);
+    for (const prepared_test& t : context.tests) {
+      std::vector<fs::path> outputs;
+      if (!t.build) outputs.push_back(t.expected);
+      for (const fs::path& out : t.mistake_outs) {
+        if (!out.empty()) outputs.push_back(out);
+      }
+      if (t.spec.visibility != visibility::visible) {
+        add_hidden_test(result.secrets, t.spec.id, t.spec.file, outputs);
+        continue;
+      }
+      ++result.public_tests[name];
+      copy_into(t.spec.file, dir / "grader" / "tests" / name / t.spec.file.filename());
+      shipped.insert(file_content_hash(t.spec.file));
+      if (t.build) continue;
+      const fs::path expected = dir / "grader" / "expected" / name / t.spec.id;
+      ship_outputs(t.expected, expected / run_key(driver_input(t.spec.input, t.spec.id)), shipped);
+      for (size_t m = 0; m < t.mistakes.size(); ++m) {
+        if (t.mistake_outs[m].empty()) continue;
+        ship_outputs(t.mistake_outs[m], expected / run_key(driver_input(t.mistakes[m].input, t.spec.id)), shipped);
+      }
+    }
+  }
+  std::string assignments;
+  for (const auto& [name, count] : result.public_tests) assignments += (assignments.empty() ? "" : ", ") + name;
+  std::string workflow = read_file(kit.root / kit_workflow);
+  const size_t at = workflow.find(kit_workflow_placeholder);
+  if (at == std::string::npos) throw std::runtime_error(std::string(kit_workflow) + ": no " + kit_workflow_placeholder);
+  workflow.replace(at, std::string(kit_workflow_placeholder).size(), assignments);
+  make_folder(dir / kit_workflow_path);
+  write_file_atomic(dir / kit_workflow_path / "selftest.yml", workflow);
+
+  // A hidden test's output that is byte for byte a public one's is public.
+  for (const std::string& hash : shipped) result.secrets.hidden_contents.erase(hash);
+  add_reference_bodies(result.secrets, kit);
+
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    ++result.files;
+    result.bytes += entry.file_size();
+  }
+  result.leaks = scan_kit(dir, result.secrets);
+  return result;
+}
+
+}  // namespace grader
