@@ -15,42 +15,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// What the build takes from the repository (the grader's sources build in kit mode without
-// reference/), and the Debian packages' installer that setup.sh runs first; the Gradescope
-// package takes the same (gradescope_package.h).
-const std::vector<std::string> build_files = {"CMakeLists.txt", "install_missing_packages.sh"};
-const std::vector<std::string> build_trees = {"framework", "assignments", "grader"};
-// What the kit takes besides, and besides the public tests and their expected outputs.
-const std::vector<std::string> kit_files = {"setup.sh", ".gitignore"};
-const std::vector<std::string> kit_trees = {"scenes", "docs/accuracy"};
-// The handouts link accuracy.md (and its figures in docs/accuracy/), scenes.md links effects.md.
-const std::vector<std::string> kit_docs = {"students.md", "conventions.md", "scenes.md", "course_defects.md",
-                                           "accuracy.md", "effects.md"};
-// Inside the trees: what is instructors' only (grader/tests/ is exported test by test, below;
-// grader/gradescope/ holds the Gradescope package's scripts).
-const std::vector<std::string> left_out = {"grader/tests", "grader/samples", "grader/expected", "grader/kit_readme.md",
-                                           "grader/gradescope", "grader/kit_selftest_workflow.yml"};
-// The kit's front page (the repository's README.md is the instructor's).
-constexpr const char* kit_readme = "grader/kit_readme.md";
-// The GitHub Actions workflow of the kit (docs/instructors.md, "GitHub Classroom"): its matrix
-// placeholder becomes the assignments that have public tests.
-constexpr const char* kit_workflow = "grader/kit_selftest_workflow.yml";
+// The kit's workflow (contents.json, "kit_workflow") names the assignments with public tests so.
 constexpr const char* kit_workflow_placeholder = "KIT_ASSIGNMENTS";
 
-bool is_left_out(const std::string& relative) {
-  for (const std::string& path : left_out) {
-    if (relative == path || relative.rfind(path + "/", 0) == 0) return true;
-  }
-  return false;
-}
-
-void list_files(const fs::path& root, const std::vector<std::string>& names, const std::vector<std::string>& trees,
-                std::vector<std::string>& files) {
+void list_files(const kit_contents& contents, const fs::path& root, const std::vector<std::string>& names,
+                const std::vector<std::string>& trees, std::vector<std::string>& files) {
   for (const std::string& file : names) {
     if (fs::exists(root / file)) files.push_back(file);
   }
   for (const std::string& tree : trees) {
-    const std::vector<std::string> in_tree = tree_files(root, tree);
+    const std::vector<std::string> in_tree = tree_files(contents, root, tree);
     files.insert(files.end(), in_tree.begin(), in_tree.end());
   }
 }
@@ -75,11 +49,11 @@ void ship_outputs(const fs::path& from, const fs::path& to, std::set<std::string
 
 }  // namespace
 
-std::vector<std::string> tree_files(const fs::path& root, const std::string& tree) {
+std::vector<std::string> tree_files(const kit_contents& contents, const fs::path& root, const std::string& tree) {
   std::vector<std::string> files;
   for (auto it = fs::recursive_directory_iterator(root / tree); it != fs::recursive_directory_iterator(); ++it) {
     const std::string relative = fs::relative(it->path(), root).generic_string();
-    if (it->path().filename().string().rfind(".", 0) == 0 || is_left_out(relative)) {
+    if (it->path().filename().string().rfind(".", 0) == 0 || is_left_out(contents, relative)) {
       if (it->is_directory()) it.disable_recursion_pending();
       continue;
     }
@@ -93,9 +67,9 @@ void copy_into(const fs::path& from, const fs::path& to) {
   fs::copy_file(from, to, fs::copy_options::overwrite_existing);
 }
 
-std::vector<std::string> build_source_files(const fs::path& root) {
+std::vector<std::string> build_source_files(const kit_contents& contents, const fs::path& root) {
   std::vector<std::string> files;
-  list_files(root, build_files, build_trees, files);
+  list_files(contents, root, contents.build_files, contents.build_trees, files);
   return files;
 }
 
@@ -105,15 +79,16 @@ kit_export export_kit(const manifest& kit, const fs::path& dir, int jobs, const 
   std::error_code error;
   if (fs::exists(dir, error) && !fs::is_empty(dir, error))
     throw std::invalid_argument("export-kit: " + dir.string() + " is not empty");
+  const kit_contents contents = load_kit_contents(kit_contents_file(kit.root));
   kit_export result;
   result.dir = dir;
   make_folder(dir);
 
-  std::vector<std::string> files = build_source_files(kit.root);
-  list_files(kit.root, kit_files, kit_trees, files);
+  std::vector<std::string> files = build_source_files(contents, kit.root);
+  list_files(contents, kit.root, contents.kit_files, contents.kit_trees, files);
   for (const std::string& file : files) copy_into(kit.root / file, dir / file);
-  for (const std::string& doc : kit_docs) copy_into(kit.root / "docs" / doc, dir / "docs" / doc);
-  copy_into(kit.root / kit_readme, dir / "README.md");
+  for (const std::string& doc : contents.kit_docs) copy_into(kit.root / "docs" / doc, dir / "docs" / doc);
+  copy_into(kit.root / contents.kit_readme, dir / "README.md");
 
   // The public tests with the reference's outputs for them and their mistake models; what the
   // hidden ones are, for the scan.
@@ -148,9 +123,9 @@ kit_export export_kit(const manifest& kit, const fs::path& dir, int jobs, const 
   }
   std::string assignments;
   for (const auto& [name, count] : result.public_tests) assignments += (assignments.empty() ? "" : ", ") + name;
-  std::string workflow = read_file(kit.root / kit_workflow);
+  std::string workflow = read_file(kit.root / contents.kit_workflow);
   const size_t at = workflow.find(kit_workflow_placeholder);
-  if (at == std::string::npos) throw std::runtime_error(std::string(kit_workflow) + ": no " + kit_workflow_placeholder);
+  if (at == std::string::npos) throw std::runtime_error(contents.kit_workflow + ": no " + kit_workflow_placeholder);
   workflow.replace(at, std::string(kit_workflow_placeholder).size(), assignments);
   make_folder(dir / kit_workflow_path);
   write_file_atomic(dir / kit_workflow_path / "selftest.yml", workflow);

@@ -40,6 +40,7 @@ gradescope_package package_gradescope(const manifest& kit, const std::string& as
   kit.assignment(assignment);  // a usage error when unknown
   if (::access(zip_tool, X_OK) != 0)
     throw std::runtime_error(std::string(zip_tool) + " is not installed (Debian package zip)");
+  const kit_contents contents = load_kit_contents(kit_contents_file(kit.root));
 
   temp_dir staging("gradescope-package-");
   fs::permissions(staging.path(), fs::perms::owner_all);  // it holds the hidden tests
@@ -53,9 +54,9 @@ gradescope_package package_gradescope(const manifest& kit, const std::string& as
   // The build's sources with the stubs and the reference of this assignment and of those upstream
   // of it, and the scene files, which test files may name.
   const std::vector<std::string> assignments = kit.with_upstream(assignment);
-  std::vector<std::string> wanted = build_source_files(kit.root);
+  std::vector<std::string> wanted = build_source_files(contents, kit.root);
   for (const char* tree : {"reference", "scenes"}) {
-    const std::vector<std::string> in_tree = tree_files(kit.root, tree);
+    const std::vector<std::string> in_tree = tree_files(contents, kit.root, tree);
     wanted.insert(wanted.end(), in_tree.begin(), in_tree.end());
   }
   for (const std::string& file : wanted) {

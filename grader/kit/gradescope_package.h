@@ -33,7 +33,8 @@ struct gradescope_package {
 };
 
 // Writes `zip` (replacing it) with the zip tool (Debian package zip). Throws std::invalid_argument
-// outside the instructor's repository or for an unknown assignment, std::runtime_error when zip fails.
+// outside the instructor's repository or for an unknown assignment, std::runtime_error when zip fails
+// or grader/kit/contents.json (kit_contents.h) is missing or malformed.
 gradescope_package package_gradescope(const manifest& kit, const std::string& assignment,
                                       const std::filesystem::path& zip);
 
