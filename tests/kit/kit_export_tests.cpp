@@ -6,7 +6,9 @@
 // fails on the stubs, passes on the reference's files, gives the stubs, the reference and the
 // samples the same verdicts with the compressed outputs as with the raw ones, fails a test whose
 // shipped file is corrupt naming the file, and refuses a public test that has no shipped outputs.
-// The kit's GitHub Actions workflow runs setup.sh and every assignment's self-test.
+// The kit's GitHub Actions workflow runs setup.sh and every assignment's self-test. A kit contents
+// file (grader/kit/contents.json) with a missing or malformed field is refused, naming the file
+// and the field, before anything is written.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -182,6 +184,34 @@ TEST_CASE("function_bodies finds function bodies at namespace and class scope, n
   const std::vector<std::string> bodies = grader::function_bodies(source);
   REQUIRE(bodies == std::vector<std::string>{"{if(a){return1;}return\"}\"[0];}", "{return2;}"});
   CHECK(grader::normalised_code("a /* b */ +\n c // d\n") == "a+c");
+}
+
+TEST_CASE("export-kit refuses a contents file with a missing or malformed field, naming it, before writing", "[kit]") {
+  const nlohmann::json contents =
+      nlohmann::json::parse(grader::read_file(repository().root / "grader" / "kit" / "contents.json"));
+  nlohmann::json without_docs = contents, malformed = contents;
+  without_docs.erase("kit_docs");
+  malformed["left_out"]["paths"] = "grader/tests";
+  for (const auto& [field, broken] : {std::pair{std::string("\"kit_docs\""), without_docs},
+                                      std::pair{std::string("\"left_out.paths\""), malformed}}) {
+    INFO(field);
+    grader::temp_dir scratch("kit-contents-test-");
+    grader::manifest repo = repository();
+    repo.root = scratch.path() / "repo";
+    const fs::path file = repo.root / "grader" / "kit" / "contents.json";
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << broken.dump(2);
+    const fs::path dir = scratch.path() / "kit";
+    std::string message;
+    try {
+      grader::export_kit(repo, dir, 1, grader::sandbox::instance(), nullptr);
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+    CHECK(message.find(file.string()) != std::string::npos);
+    CHECK(message.find(field) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir));
+  }
 }
 
 TEST_CASE("an exported kit holds the public tests with their outputs and nothing hidden", "[kit]") {
