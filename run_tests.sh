@@ -22,7 +22,7 @@ Usage: ./run_tests.sh [--quick | --release | --sanitizers] [-L LABEL] [-j N]
                  from a fresh clone 15 to 21 min on 2 cores with ccache warm (builds included);
                  warm and incremental about 14 min
   --quick        Release, without the long end-to-end tests (label slow); no sanitizer build
-                 about 1.5 min warm
+                 about 1.5 to 1.8 min warm
   --release      Release only, every test; about 11 to 14 min warm
   --sanitizers   the sanitizer build only (ASan + UBSan, -O1 -g1); about 3.5 min warm
   -L LABEL       only the tests with CTest label LABEL (framework, reference, robustness, scene,
