@@ -19,7 +19,8 @@ usage() {
 Usage: ./run_tests.sh [--quick | --release | --sanitizers] [-L LABEL] [-j N]
 
   (no option)    the whole suite: Release in build/, then the sanitizer run in build-asan/
-                 from a fresh clone 15 to 21 min on 2 cores with ccache warm (builds included);
+                 from a fresh clone 15 to 21 min on 2 cores with ccache warm (builds included),
+                 34 min when most sources are new to ccache;
                  warm and incremental about 14 min
   --quick        Release, without the long end-to-end tests (label slow); no sanitizer build
                  about 1.5 to 1.8 min warm
