@@ -2,18 +2,18 @@
 
 #include <algorithm>
 
-#include "call_results.h"
-#include "evaluation.h"
-#include "feedback.h"
-#include "geometry.h"
-#include "metric.h"
-#include "metric_boolean.h"
-#include "metric_coverage.h"
-#include "metric_image.h"
-#include "metric_matrix.h"
-#include "mistakes.h"
-#include "outputs.h"
-#include "shared_edges.h"
+#include "evaluation/data/call_results.h"
+#include "evaluation/evaluation.h"
+#include "evaluation/feedback.h"
+#include "evaluation/data/geometry.h"
+#include "evaluation/metrics/metric.h"
+#include "evaluation/metrics/metric_boolean.h"
+#include "evaluation/metrics/metric_coverage.h"
+#include "evaluation/metrics/metric_image.h"
+#include "evaluation/metrics/metric_matrix.h"
+#include "evaluation/mistakes.h"
+#include "evaluation/data/outputs.h"
+#include "evaluation/metrics/shared_edges.h"
 
 namespace grader {
 

@@ -1,4 +1,4 @@
-#include "feedback.h"
+#include "evaluation/feedback.h"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "png_file.h"
+#include "evaluation/data/png_file.h"
 
 namespace grader {
 

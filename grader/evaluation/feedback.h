@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "evaluation.h"
-#include "metric.h"
-#include "outputs.h"
+#include "evaluation/evaluation.h"
+#include "evaluation/metrics/metric.h"
+#include "evaluation/data/outputs.h"
 
 namespace grader {
 

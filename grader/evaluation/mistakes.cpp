@@ -1,12 +1,12 @@
-#include "mistakes.h"
+#include "evaluation/mistakes.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 
-#include "call_results.h"
-#include "functions.h"
+#include "evaluation/data/call_results.h"
+#include "evaluation/data/functions.h"
 
 namespace grader {
 

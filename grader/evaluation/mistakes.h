@@ -7,8 +7,8 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "evaluation.h"
-#include "outputs.h"
+#include "evaluation/evaluation.h"
+#include "evaluation/data/outputs.h"
 
 namespace grader {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "evaluation/evaluation.h"
-#include "evaluation/test_spec.h"
+#include "evaluation/data/test_spec.h"
 #include "common/manifest.h"
 #include "reference_cache.h"
 #include "sandbox/sandbox.h"

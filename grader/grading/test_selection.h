@@ -9,7 +9,7 @@
 
 #include "grade.h"
 #include "common/manifest.h"
-#include "evaluation/test_spec.h"
+#include "evaluation/data/test_spec.h"
 
 namespace grader {
 

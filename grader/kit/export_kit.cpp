@@ -5,7 +5,7 @@
 
 #include "common/atomic_file.h"
 #include "sandbox/driver_run.h"
-#include "evaluation/gzip_file.h"
+#include "evaluation/data/gzip_file.h"
 #include "grading/grade.h"
 #include "grading/reference_cache.h"
 #include "common/temp_dir.h"

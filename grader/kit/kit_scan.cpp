@@ -6,7 +6,7 @@
 
 #include "common/atomic_file.h"
 #include "common/content_hash.h"
-#include "evaluation/gzip_file.h"
+#include "evaluation/data/gzip_file.h"
 
 namespace grader {
 namespace fs = std::filesystem;

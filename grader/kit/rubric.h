@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "evaluation/test_spec.h"
+#include "evaluation/data/test_spec.h"
 
 namespace grader {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "evaluation/evaluation.h"
-#include "evaluation/test_spec.h"
+#include "evaluation/data/test_spec.h"
 
 namespace grader {
 

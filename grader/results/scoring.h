@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "evaluation/evaluation.h"
-#include "evaluation/test_spec.h"
+#include "evaluation/data/test_spec.h"
 #include "grading_result.h"
 #include "common/manifest.h"
 

@@ -21,7 +21,7 @@
 #include "sandbox/driver_run.h"
 #include "kit/export_kit.h"
 #include "grading/grade.h"
-#include "gzip_file.h"
+#include "evaluation/data/gzip_file.h"
 #include "kit/kit_scan.h"
 #include "common/manifest.h"
 #include "grading/reference_cache.h"

@@ -1,4 +1,4 @@
-#include "functions.h"
+#include "evaluation/data/functions.h"
 
 namespace grader {
 

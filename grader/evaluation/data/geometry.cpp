@@ -1,4 +1,4 @@
-#include "geometry.h"
+#include "evaluation/data/geometry.h"
 
 #include <algorithm>
 #include <cmath>

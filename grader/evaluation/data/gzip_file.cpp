@@ -1,4 +1,4 @@
-#include "gzip_file.h"
+#include "evaluation/data/gzip_file.h"
 
 #include <zlib.h>
 

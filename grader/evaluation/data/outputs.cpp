@@ -1,10 +1,10 @@
-#include "outputs.h"
+#include "evaluation/data/outputs.h"
 
 #include <cmath>
 #include <cstring>
 #include <fstream>
 
-#include "gzip_file.h"
+#include "evaluation/data/gzip_file.h"
 
 namespace grader {
 

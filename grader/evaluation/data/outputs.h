@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry.h"
-#include "test_spec.h"
+#include "evaluation/data/geometry.h"
+#include "evaluation/data/test_spec.h"
 
 namespace grader {
 

@@ -1,4 +1,4 @@
-#include "png_file.h"
+#include "evaluation/data/png_file.h"
 
 #include <zlib.h>
 

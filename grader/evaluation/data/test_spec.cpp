@@ -1,4 +1,4 @@
-#include "test_spec.h"
+#include "evaluation/data/test_spec.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "drivers/scene_test_input.h"
-#include "functions.h"
+#include "evaluation/data/functions.h"
 #include "scene_loader.h"
 
 namespace grader {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "test_spec.h"
+#include "evaluation/data/test_spec.h"
 
 namespace grader {
 

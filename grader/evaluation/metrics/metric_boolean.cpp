@@ -1,8 +1,8 @@
-#include "metric_boolean.h"
+#include "evaluation/metrics/metric_boolean.h"
 
 #include <fmt/format.h>
 
-#include "geometry.h"
+#include "evaluation/data/geometry.h"
 
 namespace grader {
 

@@ -5,8 +5,8 @@
 // the point lies within that distance of the triangle's edges.
 // "throws": errors = calls that threw where the reference returned, or returned where it threw.
 
-#include "call_results.h"
-#include "metric.h"
+#include "evaluation/data/call_results.h"
+#include "evaluation/metrics/metric.h"
 
 namespace grader {
 

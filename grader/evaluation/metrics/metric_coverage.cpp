@@ -1,4 +1,4 @@
-#include "metric_coverage.h"
+#include "evaluation/metrics/metric_coverage.h"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <optional>
 
-#include "shared_edges.h"
+#include "evaluation/metrics/shared_edges.h"
 
 namespace grader {
 

@@ -11,9 +11,9 @@
 // check_geometry: the expected image is the reference's; a pixel where it disagrees with the
 // geometry is not counted either (and reported as a note: it would be a grader bug).
 
-#include "geometry.h"
-#include "metric.h"
-#include "outputs.h"
+#include "evaluation/data/geometry.h"
+#include "evaluation/metrics/metric.h"
+#include "evaluation/data/outputs.h"
 
 namespace grader {
 

@@ -1,11 +1,11 @@
-#include "metric_image.h"
+#include "evaluation/metrics/metric_image.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "metric_coverage.h"
+#include "evaluation/metrics/metric_coverage.h"
 
 namespace grader {
 

@@ -7,8 +7,8 @@
 // of yours within the allowance has its colour. Errors: pixels of either image without a match
 // (an unmatched drawn pixel of yours is extra, an unmatched drawn expected pixel is missing).
 
-#include "metric.h"
-#include "outputs.h"
+#include "evaluation/metrics/metric.h"
+#include "evaluation/data/outputs.h"
 
 namespace grader {
 

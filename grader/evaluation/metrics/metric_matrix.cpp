@@ -1,4 +1,4 @@
-#include "metric_matrix.h"
+#include "evaluation/metrics/metric_matrix.h"
 
 #include <fmt/format.h>
 

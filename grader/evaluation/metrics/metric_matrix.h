@@ -6,8 +6,8 @@
 // Errors: the number of entries that differ; a call that threw (or did not throw where the
 // reference did) counts every entry of its expected value.
 
-#include "call_results.h"
-#include "metric.h"
+#include "evaluation/data/call_results.h"
+#include "evaluation/metrics/metric.h"
 
 namespace grader {
 

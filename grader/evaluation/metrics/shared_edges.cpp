@@ -1,4 +1,4 @@
-#include "shared_edges.h"
+#include "evaluation/metrics/shared_edges.h"
 
 #include <fmt/format.h>
 

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "geometry.h"
-#include "metric.h"
-#include "outputs.h"
+#include "evaluation/data/geometry.h"
+#include "evaluation/metrics/metric.h"
+#include "evaluation/data/outputs.h"
 
 namespace grader {
 

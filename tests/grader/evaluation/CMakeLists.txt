@@ -30,7 +30,7 @@ kit_catch_tests(grader_evaluation_tests PREFIX "grader/" LABELS grader)
 # The drivers' scene code with the reference tasks (a2_tasks_reference includes A1's).
 add_executable(grader_driver_tests driver_tests.cpp)
 target_include_directories(grader_driver_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${KIT_ROOT}/grader/drivers
-                                                       ${KIT_ROOT}/grader ${KIT_ROOT}/grader/evaluation)
+                                                       ${KIT_ROOT}/grader)
 target_link_libraries(grader_driver_tests PRIVATE a2_tasks_reference kit_scene nlohmann_json::nlohmann_json
                                                   kit_catch_main)
 kit_catch_tests(grader_driver_tests PREFIX "grader/" LABELS grader)

@@ -1,4 +1,4 @@
-// gzip files (grader/evaluation/gzip_file.h), as the student kit ships its large expected outputs:
+// gzip files (grader/evaluation/data/gzip_file.h), as the student kit ships its large expected outputs:
 // a copy inflates back to the same bytes, and every kind of bad file is an error naming it, with
 // at most the bound held: more than the bound (a decompression bomb), not gzip, corrupt, truncated,
 // data after the stream, missing.
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <random>
 
-#include "gzip_file.h"
+#include "evaluation/data/gzip_file.h"
 #include "support/run_driver.h"
 
 using Catch::Matchers::Contains;

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "support/run_driver.h"
-#include "test_spec.h"
+#include "evaluation/data/test_spec.h"
 
 using Catch::Matchers::Contains;
 using grader::load_test;

@@ -3,10 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "evaluation.h"
-#include "gzip_file.h"
-#include "metric.h"
-#include "mistakes.h"
+#include "evaluation/evaluation.h"
+#include "evaluation/data/gzip_file.h"
+#include "evaluation/metrics/metric.h"
+#include "evaluation/mistakes.h"
 #include "support/outputs.h"
 
 using namespace grader_test;

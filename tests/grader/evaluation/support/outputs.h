@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "geometry.h"
+#include "evaluation/data/geometry.h"
 #include "run_driver.h"
-#include "test_spec.h"
+#include "evaluation/data/test_spec.h"
 
 namespace grader_test {
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "evaluation.h"
-#include "test_spec.h"
+#include "evaluation/evaluation.h"
+#include "evaluation/data/test_spec.h"
 
 namespace grader_test {
 
