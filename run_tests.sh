@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the kit's tests (the README lists the labels; docs/performance.md what each run costs):
+# Runs the kit's tests (the README lists the labels; docs/instructors/performance.md what each run costs):
 #   ./run_tests.sh              everything: the Release build's whole suite in build/, then what the
 #                               sanitizers can find in build-asan/ (Debug, AddressSanitizer and
 #                               UndefinedBehaviorSanitizer: the framework, the exact core, the
@@ -11,7 +11,7 @@
 #   ./run_tests.sh -L LABEL     only the tests with that CTest label, in each run (the README lists them)
 # Each run configures and builds its folder incrementally first. The last line is
 # "<N> passed, <N> failed", summed over the runs (a build that fails counts as one failed test);
-# the exit status is non-zero if anything failed. Measured times: docs/performance.md.
+# the exit status is non-zero if anything failed. Measured times: docs/instructors/performance.md.
 set -uo pipefail
 
 usage() {
@@ -31,7 +31,7 @@ Usage: ./run_tests.sh [--quick | --release | --sanitizers] [-L LABEL] [-j N]
   -j N           parallel jobs for the build and the tests (default: the number of cores)
   -h, --help     this text
 
-The figures are from docs/performance.md (2-core Debian 12 machine). The last line of the output is
+The figures are from docs/instructors/performance.md (2-core Debian 12 machine). The last line of the output is
 "<N> passed, <N> failed".
 USAGE
 }

@@ -1,6 +1,6 @@
 // Frames per second of the A3 reference in each mode, on the A3 scene at 700 x 700: the time of
 // render_frame (clear, matrices, draw: vertex stage, clipping, A3T1 and the shader), without
-// converting or writing the image. A command, not a test (docs/performance.md):
+// converting or writing the image. A command, not a test (docs/instructors/performance.md):
 //   a3_frame_rate [--frames N]
 #include <CLI/CLI.hpp>
 

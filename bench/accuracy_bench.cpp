@@ -1,4 +1,4 @@
-// accuracy_bench: what each quality setting buys and costs, measured in one run (docs/accuracy.md).
+// accuracy_bench: what each quality setting buys and costs, measured in one run (docs/students/accuracy.md).
 //
 //   accuracy_bench [--runs N] [--write] [SCENE.json ...]
 //
@@ -10,8 +10,8 @@
 // then every setting of
 // quality_settings.h: its error against the truth (mean, RMS and max per-pixel error, the fraction
 // of pixels off by more than 1/255) and its time per frame (median processor time of N frames).
-// Prints the tables; --write also regenerates docs/accuracy.md's tables (between its markers),
-// docs/accuracy/accuracy.csv, the plots and the image sheets.
+// Prints the tables; --write also regenerates docs/students/accuracy.md's tables (between its markers),
+// docs/students/accuracy/accuracy.csv, the plots and the image sheets.
 #include <malloc.h>
 
 #include <climits>
@@ -94,7 +94,7 @@ std::vector<measured_anchor> measure_anchor() {
     rst::sample_pattern pattern;
     double mean, worst;
   };
-  // Published figures (docs/accuracy.md cites them).
+  // Published figures (docs/students/accuracy.md cites them).
   const row rows[] = {{rst::sample_pattern::center(), .193, .500},     {rst::sample_pattern::standard(2), .120, .498},
                       {rst::sample_pattern::standard(4), .070, .308},  {rst::sample_pattern::standard(8), .044, .226},
                       {rst::sample_pattern::standard(16), .034, .170}, {rst::sample_pattern::grid(16), .002, .031}};

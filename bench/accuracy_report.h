@@ -7,7 +7,7 @@
 #include "edge_sampling_error.h"
 #include "image_error.h"
 
-// The accuracy report's figures and the files written from them (docs/accuracy.md).
+// The accuracy report's figures and the files written from them (docs/students/accuracy.md).
 namespace kit_accuracy {
 
 struct measured_setting {
@@ -38,7 +38,7 @@ std::string text_table(const measured_scene& s);
 // Every scene's rows: scene, knob, setting, mean, rms, max, fraction_off, time_ms, coverage_faults.
 std::string csv(const std::vector<measured_scene>& scenes);
 
-// The generated part of docs/accuracy.md: per scene its table, plot and contact sheet (files in
+// The generated part of docs/students/accuracy.md: per scene its table, plot and contact sheet (files in
 // `folder`, relative to the page), then the anchor.
 std::string markdown(const std::vector<measured_scene>& scenes, const std::vector<measured_anchor>& anchor,
                      const std::string& folder, int runs);

@@ -1,7 +1,7 @@
 // depth_precision: prints, as Markdown tables, the smallest distance by which two walls facing
 // the camera must be apart to keep their order in the kit's float depth buffer, against the
 // distance from the eye, for several zNear / zFar (the reference projection with fov 45 and
-// aspect 1, the reference rasterize_triangle, an 8 x 8 image). docs/robustness.md holds its
+// aspect 1, the reference rasterize_triangle, an 8 x 8 image). docs/instructors/robustness.md holds its
 // output.
 #include <fmt/format.h>
 

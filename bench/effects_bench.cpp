@@ -1,7 +1,7 @@
 // effects_bench [--runs N] [--write FILE]: renders the bundled scenes with the scene pipeline,
 // adding effects one at a time, and prints what each frame costs: time per frame (the median of N
 // renders in this process, after one warm-up render, in the thread's CPU time) and the bytes of the buffers the frame
-// allocated (the pipeline's counters). With --write FILE (docs/effects.md) the same table
+// allocated (the pipeline's counters). With --write FILE (docs/students/effects.md) the same table
 // replaces the part of FILE between the markers below, or is appended when they are missing.
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
   std::string write_file;
   std::string scenes_dir = KIT_SCENES_DIR;
   cli.add_option("--runs", runs, "Renders per row; the time is their median")->check(CLI::PositiveNumber);
-  cli.add_option("--write", write_file, "Write the table into this file (docs/effects.md)");
+  cli.add_option("--write", write_file, "Write the table into this file (docs/students/effects.md)");
   cli.add_option("--scenes", scenes_dir, "The folder of the bundled scenes");
   CLI11_PARSE(cli, argc, argv);
 

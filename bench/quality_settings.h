@@ -8,7 +8,7 @@
 #include "scene.h"
 #include "screen_geometry.h"
 
-// The quality settings the accuracy report measures (docs/accuracy.md), each a way to render one
+// The quality settings the accuracy report measures (docs/students/accuracy.md), each a way to render one
 // scene. Everything a setting needs is prepared when the list is made, so that render() is the
 // frame alone and can be timed.
 namespace kit_accuracy {

@@ -1,7 +1,7 @@
 // raster_bench: the exact core (framework/exact/exact_raster.h) against a naive per-pixel loop in the
 // course skeleton's style and against Mesa's llvmpipe on one thread, on (a) two triangles
 // covering a 700 x 700 image and (b) 100 000 small triangles tiling it. Prints the median time of
-// each over repeated runs and the ratios; docs/performance.md records the figures.
+// each over repeated runs and the ratios; docs/instructors/performance.md records the figures.
 //
 //   raster_bench [--runs N]
 //

@@ -1,4 +1,4 @@
-# The framework, one library per folder (docs/architecture.md). Each folder includes only the
+# The framework, one library per folder (docs/instructors/architecture.md). Each folder includes only the
 # folders below it:
 #   course/    kit_course    the student API: Triangle, the rasterizer, shaders, textures, image I/O
 #   exact/     kit_exact     the exact core: snapped coverage, exact areas            (uses course)
@@ -30,6 +30,6 @@ foreach(header IN LISTS engine_headers)
   file(RELATIVE_PATH where "${KIT_ROOT}" "${header}")
   file(WRITE "${KIT_STUDENT_API_WALL}/${name}"
        "#error \"${name} is not part of the student API: it is ${where}, the kit's engine. A task file may "
-       "include the headers of framework/course/ and its assignment's own (docs/students.md, 'What your code may "
+       "include the headers of framework/course/ and its assignment's own (docs/students/README.md, 'What your code may "
        "use'); write this part yourself.\"\n")
 endforeach()

@@ -1,4 +1,4 @@
-# The autograder (docs/grader.md). In the student kit (no reference/) the same sources build the
+# The autograder (docs/instructors/grader.md). In the student kit (no reference/) the same sources build the
 # grader in "kit mode": it runs `selftest` on the expected outputs in grader/expected/.
 #
 # One library per folder, each linking only the folders below it (a header is included as

@@ -1,4 +1,4 @@
-# The check on your pushes (docs/students.md): on every push and pull request, GitHub Actions
+# The check on your pushes (docs/students/README.md): on every push and pull request, GitHub Actions
 # installs the kit's Debian packages and builds it (./setup.sh --no-demo, in Debian 12 as the
 # course uses), then runs the public self-test of each assignment, one job per assignment:
 # build/bin/grader selftest <assignment>. A failing public test fails that assignment's job; its

@@ -1,5 +1,5 @@
-// render_scene SCENE.json OUT.png [--counters]: renders a scene file (docs/scenes.md) with the
-// scene pipeline (docs/effects.md), printing the scene's warnings and notes on stderr and, with
+// render_scene SCENE.json OUT.png [--counters]: renders a scene file (docs/students/scenes.md) with the
+// scene pipeline (docs/students/effects.md), printing the scene's warnings and notes on stderr and, with
 // --counters, what the frame allocated and did.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   CLI::App cli{"Render a scene file with the pipeline compiled for its effects"};
   std::string scene_file, out_file;
   bool counters = false;
-  cli.add_option("scene", scene_file, "Scene file (docs/scenes.md)")->required();
+  cli.add_option("scene", scene_file, "Scene file (docs/students/scenes.md)")->required();
   cli.add_option("out", out_file, "PNG to write")->required();
   cli.add_flag("--counters", counters, "Print the frame's counters");
   CLI11_PARSE(cli, argc, argv);

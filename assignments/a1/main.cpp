@@ -4,7 +4,7 @@
 //   a1 -r 20 [out.png]    writes the triangle rotated by 20 degrees
 //   a1 --axis 1 1 0 -r 40 rotates about that axis with get_rotation (A1T3) instead
 //   a1 --lookat           views the scene with get_view_matrix(eye, gaze, up) (A1T4)
-//   a1 --scene FILE       draws a scene file's triangles as wireframes (docs/scenes.md)
+//   a1 --scene FILE       draws a scene file's triangles as wireframes (docs/students/scenes.md)
 #include <CLI/CLI.hpp>
 #include <vector>
 

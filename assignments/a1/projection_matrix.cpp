@@ -20,7 +20,7 @@
 //   M_ortho maps the box [l, r] x [b, t] x [f, n] to [-1, 1]^3:
 //     t = tan(eye_fov / 2) * |n|, r = aspect_ratio * t, l = -r, b = -t.
 //
-// After the divide the near plane is at NDC z = +1 and the far plane at -1 (docs/conventions.md).
+// After the divide the near plane is at NDC z = +1 and the far plane at -1 (docs/students/conventions.md).
 // Pitfall: putting the positive zNear, zFar into the matrix as n and f turns the image upside
 // down (x and y flip sign), which is the classic A1 mistake.
 Eigen::Matrix4f get_projection_matrix(float eye_fov, float aspect_ratio, float zNear, float zFar) {

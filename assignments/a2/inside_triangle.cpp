@@ -16,7 +16,7 @@
 //     one with the same vertices;
 //   - a zero-area triangle (collinear or repeated vertices) contains no point;
 //   - a point exactly on an edge: inside for a top or left edge, outside for a bottom or right
-//     edge (the top-left rule, docs/conventions.md), so two triangles sharing an edge never both
+//     edge (the top-left rule, docs/students/conventions.md), so two triangles sharing an edge never both
 //     cover a sample. Tests of the rule use points exactly on an edge, with coordinates that are
 //     exact in float (like 2.5), so rounding never decides them; elsewhere the grader never takes
 //     points for samples within 1e-3 pixel of an edge.

@@ -3,7 +3,7 @@
 //   a2                    window: a / d rotate by 10 degrees, Esc quits
 //   a2 out.png            writes the image
 //   a2 --msaa out.png     the same with 2 x 2 samples per pixel
-//   a2 --scene FILE       draws a scene file (docs/scenes.md): always with the z-buffer; its
+//   a2 --scene FILE       draws a scene file (docs/students/scenes.md): always with the z-buffer; its
 //                         effects.msaa N > 1 at the standard positions, effects.wireframe as lines
 #include <CLI/CLI.hpp>
 

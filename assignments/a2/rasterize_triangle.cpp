@@ -8,7 +8,7 @@
 // A2T2: rst::rasterizer::rasterize_triangle
 //
 // Fills one triangle t, already in screen space (t.v[i] = (x, y, depth), see
-// docs/conventions.md), into the frame buffer with the depth test:
+// docs/students/conventions.md), into the frame buffer with the depth test:
 //   1. find the triangle's bounding box and clamp it to the image, [0, width) x [0, height);
 //   2. for every pixel (x, y) in it, test the pixel centre: insideTriangle(x + 0.5, y + 0.5, t.v);
 //   3. for a covered pixel, interpolate the depth at the centre from the vertices' depths with

@@ -10,7 +10,7 @@
 // A3T1: rst::rasterizer::rasterize_triangle (with view positions): shaded triangles
 //
 // Fills one triangle t, already in screen space (t.v[i] = (x, y, depth), t.w[i] = its clip-space
-// w; docs/conventions.md), with the depth test as in A2T2, and colours each covered pixel with
+// w; docs/students/conventions.md), with the depth test as in A2T2, and colours each covered pixel with
 // the fragment shader:
 //   1. bounding box clamped to the image; for each pixel, test its centre (x + 0.5, y + 0.5)
 //      with insideTriangle (A2T1);

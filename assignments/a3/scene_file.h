@@ -16,7 +16,7 @@
 #include "scene_warnings.h"
 
 // a3 --scene FILE: a scene file's objects (meshes with their normals and uvs, colours,
-// transforms, texture files) and camera (docs/scenes.md), shaded by the mode's shader. The lights
+// transforms, texture files) and camera (docs/students/scenes.md), shaded by the mode's shader. The lights
 // and coefficients stay A3's (a3_shading, in view space); the scene's lights, materials and
 // effects are not used. In the texture mode an object's own texture replaces the colour texture.
 namespace a3_scene {

@@ -15,7 +15,7 @@ void add_app_options(CLI::App& cli, app_options& options) {
       ->each([&options](const std::string&) { options.angle_given = true; });
   cli.add_option("output", options.output, "Write the image to this PNG file instead of opening a window");
   cli.add_flag("--headless", options.headless, "Never open a window (also: RST_HEADLESS=1)");
-  cli.add_option("--scene", options.scene_file, "Draw this scene file (docs/scenes.md) instead of the course's scene");
+  cli.add_option("--scene", options.scene_file, "Draw this scene file (docs/students/scenes.md) instead of the course's scene");
 }
 
 int run_app(const std::string& name, const app_options& options, const std::function<cv::Mat(float angle)>& render) {
@@ -48,7 +48,7 @@ void explain_empty_frame(const rasterizer& r) {
                "note: all %zu triangles were clipped away: they are behind the camera (or behind its near plane). "
                "Check get_projection_matrix (A1T2): its last row must be (0 0 1 0), so that w = z and points in "
                "front of the camera have w < 0; the untouched stub returns the identity, whose w = 1 puts everything "
-               "behind the camera (docs/conventions.md).\n",
+               "behind the camera (docs/students/conventions.md).\n",
                c.triangles_in);
 }
 

@@ -14,7 +14,7 @@ namespace rst {
 //                        <app>.png instead and says so
 //   app -r 20 [out.png]  renders once, rotated by 20 degrees, into out.png (default output.png)
 //   app out.png          renders once into out.png
-//   app --scene FILE     draws that scene file (docs/scenes.md) instead of the course's scene
+//   app --scene FILE     draws that scene file (docs/students/scenes.md) instead of the course's scene
 struct app_options {
   float angle = 0.0f;
   bool angle_given = false;

@@ -18,7 +18,7 @@ struct clip_vertex {
 
 clip_vertex lerp(const clip_vertex& a, const clip_vertex& b, float t);
 
-// Signed distance to the near plane of the lecture's projection (docs/conventions.md): with
+// Signed distance to the near plane of the lecture's projection (docs/students/conventions.md): with
 // n = -zNear the near plane maps to NDC z = +1 and the clip w is the view-space z (negative in
 // front of the camera), so "in front of the near plane" is z - w >= 0. Points behind the camera
 // (w > 0) are outside.

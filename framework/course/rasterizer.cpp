@@ -87,7 +87,7 @@ void rasterizer::set_projection(const Eigen::Matrix4f& p) {
   if (p(3, 2) < 0 && !warned) {
     std::fprintf(stderr,
                  "warning: the projection matrix has w = %g * z (OpenGL's convention); this kit uses the lecture's "
-                 "matrix with n = -zNear, f = -zFar, where w = z (docs/conventions.md)\n",
+                 "matrix with n = -zNear, f = -zFar, where w = z (docs/students/conventions.md)\n",
                  p(3, 2));
     warned = true;
   }

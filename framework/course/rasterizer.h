@@ -32,7 +32,7 @@ struct draw_counters {
   size_t triangles_rasterized = 0;    // screen-space triangles after clipping (a clipped one can become 2 or 3)
 };
 
-// The course's rasterizer, with its API, and the conventions of docs/conventions.md:
+// The course's rasterizer, with its API, and the conventions of docs/students/conventions.md:
 //  - screen space: pixel (x, y) covers [x, x+1) x [y, y+1), +y up, its centre is (x+0.5, y+0.5);
 //  - frame_buffer()[get_index(x, y)] is pixel (x, y); row 0 of the buffer is the top of the
 //    image, so the buffer is stored in the order an image file is written;

@@ -5,7 +5,7 @@
 
 #include "texture.h"
 
-// Assignment 3's programmable stages, with the course's names (docs/conventions.md).
+// Assignment 3's programmable stages, with the course's names (docs/students/conventions.md).
 //
 // A fragment shader receives, for one pixel, the attributes interpolated by rasterize_triangle
 // (A3T1) and returns the pixel's colour, RGB 0..255:

@@ -11,7 +11,7 @@ namespace cv {
 class Mat;
 }
 
-// A texture image, sampled by texture coordinates (u, v) (docs/conventions.md, "Texture
+// A texture image, sampled by texture coordinates (u, v) (docs/students/conventions.md, "Texture
 // coordinates"): u = 0 is the left edge of the image, u = 1 the right edge; v = 0 is the BOTTOM
 // edge, v = 1 the top (the image's row 0 is its top row, as in every image file).
 //

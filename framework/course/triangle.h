@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 
-// A triangle after the vertex stage, in screen space (see docs/conventions.md):
+// A triangle after the vertex stage, in screen space (see docs/students/conventions.md):
 //   v[i]      = (x, y, depth): x, y in pixels with +y up, depth in [0, 1], smaller is closer;
 //   w[i]      = the vertex's clip-space w (for the lecture's matrix, its view-space z), kept for
 //               perspective-correct interpolation; 1 for triangles given directly in screen space;

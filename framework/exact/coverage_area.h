@@ -4,7 +4,7 @@
 
 #include "exact_raster.h"
 
-// Exact area coverage, the ground truth of anti-aliasing (docs/accuracy.md): the part of a pixel's
+// Exact area coverage, the ground truth of anti-aliasing (docs/students/accuracy.md): the part of a pixel's
 // square that a triangle covers. The square is clipped by the triangle's three half-planes in
 // double precision (Sutherland-Hodgman) and the area of what is left is taken by the shoelace
 // formula. Triangles are the exact core's snapped ones (exact_raster.h), so that the ground truth
@@ -46,7 +46,7 @@ void for_each_pixel_area(const exact_triangle& t, int width, int height, Pixel&&
 
 // The exact coverage image of triangles that do not overlap (a tessellation): the sum of the
 // triangles' areas in each pixel, row y (+y up) at y * width. Where triangles overlap the sum
-// exceeds what is visible; occlusion needs a supersampled reference instead (docs/accuracy.md).
+// exceeds what is visible; occlusion needs a supersampled reference instead (docs/students/accuracy.md).
 std::vector<double> coverage_image(const std::vector<exact_triangle>& triangles, int width, int height);
 
 }  // namespace rst

@@ -11,10 +11,10 @@
 
 #include "sample_pattern.h"
 
-// Exact triangle coverage (docs/robustness.md): screen coordinates are snapped to a grid of
+// Exact triangle coverage (docs/instructors/robustness.md): screen coordinates are snapped to a grid of
 // 1/256 pixel (8 sub-pixel bits, round to nearest, as Direct3D 11 specifies), edge functions are
 // evaluated in 64-bit integers, and a sample exactly on an edge belongs to the triangle when the
-// edge is a top or left edge (docs/conventions.md, +y up). Triangles that share an edge therefore
+// edge is a top or left edge (docs/students/conventions.md, +y up). Triangles that share an edge therefore
 // cover each sample exactly once; the winding does not change coverage; a triangle whose snapped
 // area is zero covers nothing.
 //
@@ -32,7 +32,7 @@ inline constexpr int64_t unit = int64_t(1) << subpixel_bits;  // one pixel in gr
 // the image minus a vertex < 2^30 (images are at most 2^14 pixels), so an edge function
 // dx * (Y - y0) - dy * (X - x0) is below 2^61 and never overflows 64 bits. A triangle with a vertex
 // beyond the guard band is first clipped to the square [-guard_band, guard_band]^2 in double
-// precision (docs/robustness.md).
+// precision (docs/instructors/robustness.md).
 inline constexpr double guard_band = 2097152.0;  // 2^21 pixels
 inline constexpr int max_image_size = 16384;     // = 2^14, rst::rasterizer's limit too
 

@@ -7,16 +7,16 @@
 
 #include "exact_raster.h"
 
-// Exact coverage of a list of screen-space triangles, set up four at a time (docs/performance.md):
+// Exact coverage of a list of screen-space triangles, set up four at a time (docs/instructors/performance.md):
 // the same pixels as rst::exact_triangle and for_each_covered_span one triangle after another
-// (framework/exact/exact_raster.h, docs/robustness.md), visited in the same order. On x86-64 four
+// (framework/exact/exact_raster.h, docs/instructors/robustness.md), visited in the same order. On x86-64 four
 // triangles are validated, snapped and given their pixel box and 32-bit edge functions together,
 // one per SSE2 lane; a triangle that does not take the narrow path (a box more than 8 pixels wide
 // or 256 high, a vertex beyond the guard band, NaN or infinite) and the last few of the list
 // take the one-triangle path, which also throws for NaN and infinite vertices.
 namespace rst {
 
-// Vertices in pixels, +y up (docs/conventions.md).
+// Vertices in pixels, +y up (docs/students/conventions.md).
 using screen_vertices = std::array<Eigen::Vector2d, 3>;
 
 namespace exact_detail {

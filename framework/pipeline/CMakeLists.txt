@@ -1,4 +1,4 @@
-# The scene pipeline compiled for each effect set (docs/effects.md), with its stages, shading and
+# The scene pipeline compiled for each effect set (docs/students/effects.md), with its stages, shading and
 # sampling helpers, mipmaps and counters; not linked by the apps, built for the tools and tests
 # that use it (the student kit has neither).
 add_library(kit_effects STATIC EXCLUDE_FROM_ALL effects_pipeline.cpp pipeline_counters_text.cpp mipmap.cpp)

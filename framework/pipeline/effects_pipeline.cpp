@@ -157,7 +157,7 @@ constexpr std::array<frame_function, sizeof...(Codes)> make_dispatch_table(std::
   return {frame_function_for<Codes>()...};
 }
 
-// docs/effects.md counts them: 240 filled sets (3 visibilities x 2 x 2 x 5 shade models x 4
+// docs/students/effects.md counts them: 240 filled sets (3 visibilities x 2 x 2 x 5 shade models x 4
 // filters) and 2 wireframes (clipping or not).
 static_assert(compiled_effect_sets() == 242);
 

@@ -8,7 +8,7 @@
 #include "pipeline_counters.h"
 #include "scene.h"
 
-// The kit's scene renderer (docs/effects.md): a pipeline compiled for each effect set
+// The kit's scene renderer (docs/students/effects.md): a pipeline compiled for each effect set
 // (effect_set.h) and chosen at run time from the scene's effects. Buffers no effect needs are not
 // allocated, attributes the shading does not read are not interpolated, stages nothing calls for
 // do not run; the counters of each frame show it.

@@ -7,7 +7,7 @@
 #include "scene.h"
 #include "texture.h"
 
-// The scene pipeline's texture lookups (docs/conventions.md, "Texture coordinates"): nearest is
+// The scene pipeline's texture lookups (docs/students/conventions.md, "Texture coordinates"): nearest is
 // the course's Texture::getColor; bilinear weighs the four texels around (u, v), with texel
 // centres at ((i + 0.5) / width, 1 - (j + 0.5) / height) and clamp-to-edge (Texture::texel clamps
 // its indices). Coordinates that are NaN read as 0, as getColor does.

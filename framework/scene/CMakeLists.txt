@@ -1,4 +1,4 @@
-# Scene files (docs/scenes.md): the scene type, its loader, procedural and OBJ meshes, procedural
+# Scene files (docs/students/scenes.md): the scene type, its loader, procedural and OBJ meshes, procedural
 # textures, the effects a scene calls for, its warnings, and drawing it through the course API
 # (for the assignment apps and the grader's drivers).
 find_package(nlohmann_json 3 REQUIRED)

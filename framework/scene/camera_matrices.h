@@ -6,7 +6,7 @@
 
 // The matrices of a scene's camera, for the framework's own renderers (the assignment apps build
 // theirs with the students' task functions, scene_course_draw.h). Conventions of
-// docs/conventions.md: the camera looks down -z with +y up after the view transform; the
+// docs/students/conventions.md: the camera looks down -z with +y up after the view transform; the
 // projection is the lecture's M_ortho * M_persp->ortho with n = -near and f = -far, so clip w is
 // the view-space z and the near plane maps to NDC z = +1.
 namespace rst {

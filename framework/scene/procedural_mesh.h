@@ -3,7 +3,7 @@
 #include "mesh.h"
 
 // Procedural meshes with normals (of length 1, outwards on closed meshes) and uvs in [0, 1]. Each
-// is centred on the origin; the parameter defaults are the scene format's (docs/scenes.md).
+// is centred on the origin; the parameter defaults are the scene format's (docs/students/scenes.md).
 namespace rst {
 
 // In the xz plane (y = 0), facing +y; u runs along +x, v along -z.

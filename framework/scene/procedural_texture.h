@@ -4,7 +4,7 @@
 
 // Textures the project generates itself (no image files are shipped), as 8-bit images with
 // row 0 at the top, ready for Texture(cv::Mat) or write_png. Texture coordinates as in
-// docs/conventions.md: u to the right, v = 0 at the bottom row.
+// docs/students/conventions.md: u to the right, v = 0 at the bottom row.
 namespace rst {
 
 // A checkerboard tinted by quadrant, so that a flipped or swapped coordinate is visible at once:

@@ -7,12 +7,12 @@
 
 #include "mesh.h"
 
-// A scene as a scene file describes it (docs/scenes.md): what to draw, from where, and the
+// A scene as a scene file describes it (docs/students/scenes.md): what to draw, from where, and the
 // effects it calls for. Every default of the format is a default member initializer below and
 // nowhere else; the loader (scene_loader.h) starts from these values.
 namespace rst {
 
-// The camera in the kit's conventions (docs/conventions.md): right-handed world, the camera looks
+// The camera in the kit's conventions (docs/students/conventions.md): right-handed world, the camera looks
 // from eye towards target with up roughly +y; near and far are positive distances.
 struct camera {
   Eigen::Vector3f eye{0, 0, 5};

@@ -13,7 +13,7 @@ struct scene_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads a scene file (docs/scenes.md). OBJ and texture paths are relative to the file's folder;
+// Reads a scene file (docs/students/scenes.md). OBJ and texture paths are relative to the file's folder;
 // OBJ meshes and procedural meshes are built here, so every object of the result has its mesh.
 scene load_scene(const std::string& path);
 

@@ -6,7 +6,7 @@
 #include "scene.h"
 
 // What a scene needs and does not call for, and what it calls for and cannot use
-// (docs/effects.md). Written once here; render_scene and the apps' --scene print them.
+// (docs/students/effects.md). Written once here; render_scene and the apps' --scene print them.
 namespace rst {
 
 struct scene_message {
@@ -20,7 +20,7 @@ struct scene_message {
 // "warning: ..." or "note: ...".
 std::string to_string(const scene_message& m);
 
-// The checks of docs/effects.md: overlapping triangles without depth_test (from exact coverage,
+// The checks of docs/students/effects.md: overlapping triangles without depth_test (from exact coverage,
 // where a pixel covered twice is a real overlap, since triangles that share an edge never both
 // cover a sample), a texture without texture coordinates or without a texture filter, triangles
 // behind the near plane without clipping; notes for lighting without a shading, lights or

@@ -1,4 +1,4 @@
-// build/bin/grader: grades submissions of the kit's assignments (docs/grader.md).
+// build/bin/grader: grades submissions of the kit's assignments (docs/instructors/grader.md).
 //   grader grade <assignment> <submission> [--out DIR] [--tests DIR]... [--jobs N] [--format F]
 //   grader batch <assignment> <folder> --out DIR [--jobs N] [--force] [--tests DIR]...
 //   grader reference <assignment> [--tests DIR]...
@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
   // faults cost the grader more than its own work on the course's (virtual) machine.
   ::mallopt(M_MMAP_THRESHOLD, 32 << 20);
   ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
-  CLI::App app{"Grades submissions of the course kit's assignments (docs/grader.md)."};
+  CLI::App app{"Grades submissions of the course kit's assignments (docs/instructors/grader.md)."};
   app.require_subcommand(1);
   command_line c;
   app.add_option("--manifest", c.manifest_path, "The build's manifest (default: <build>/grader/manifest.json)");

@@ -2,7 +2,7 @@
 
 // `grader bench`: the wall time of `grader grade` on one submission (reference cache warm) and
 // of `grader batch` on `count` copies of it with --jobs 1 and --jobs 2, each run as its own
-// process, as an instructor would. docs/performance.md#the-grader records the figures.
+// process, as an instructor would. docs/instructors/performance.md#the-grader records the figures.
 
 #include <filesystem>
 #include <ostream>

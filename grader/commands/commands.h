@@ -2,7 +2,7 @@
 
 // The entries of build/bin/grader's smaller commands, which cli/main.cpp calls once it has parsed
 // the command line; batch, selftest and bench have headers of their own. Each returns the exit
-// status (docs/grader.md): 0 done, 1 a check failed, 2 a usage error (thrown as
+// status (docs/instructors/grader.md): 0 done, 1 a check failed, 2 a usage error (thrown as
 // std::invalid_argument), 3 the grader failed (thrown as any other exception).
 
 #include <filesystem>

@@ -29,7 +29,7 @@ int run_package_gradescope(const manifest& kit, const std::string& assignment, c
   const gradescope_package p = package_gradescope(kit, assignment, zip);
   out << "Gradescope autograder for " << assignment << ": " << p.zip.string() << ", " << p.files << " files, "
       << std::fixed << std::setprecision(2) << double(p.zip_bytes) / (1 << 20)
-      << " MiB (docs/instructors.md, \"Gradescope\")\n";
+      << " MiB (docs/instructors/README.md, \"Gradescope\")\n";
   return 0;
 }
 

@@ -16,7 +16,7 @@ const sandbox& checked_sandbox(const manifest& kit, std::ostream& log) {
         "refusing to run student code in the bare rlimits sandbox (" + sandbox::fallback_reason() +
         (landlock_ruleset::abi() > 0 ? "" : "; and this kernel has no Landlock") +
         "): it hides no file, so a submission could read the reference, the hidden tests, the cached expected "
-        "outputs and other submissions (docs/instructors.md, \"What a submission can reach\"). Install bubblewrap "
+        "outputs and other submissions (docs/instructors/README.md, \"What a submission can reach\"). Install bubblewrap "
         "(Debian package bubblewrap) where user namespaces work, or use a kernel with Landlock; to grade anyway, "
         "unsafely, set GRADER_ALLOW_UNSAFE_SANDBOX=1");
   }

@@ -1,6 +1,6 @@
 #pragma once
 
-// A content hash for cache keys (the reference's outputs, docs/grader.md): 64 bits, eight bytes
+// A content hash for cache keys (the reference's outputs, docs/instructors/grader.md): 64 bits, eight bytes
 // at a time with a multiply-rotate mix, over names and contents in a fixed order. It tells versions of the instructor's own files
 // apart; it is not a defence against forged collisions (nothing a student sends is hashed).
 

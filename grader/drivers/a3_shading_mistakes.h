@@ -1,6 +1,6 @@
 #pragma once
 
-// The classic Blinn-Phong mistakes (docs/grader.md), as the A3 driver computes them for the
+// The classic Blinn-Phong mistakes (docs/instructors/grader.md), as the A3 driver computes them for the
 // grader's mistake models: the lecture's formula (assignments/a3/phong_fragment_shader.cpp) with
 // one step done wrong. Only the reference driver runs them, on a model's input.
 #include <Eigen/Core>

@@ -1,7 +1,7 @@
 #pragma once
 
 // A "scene" input of a grader test (grader/tests/README.md): a scene in the scene format
-// (docs/scenes.md, read with rst::parse_scene) plus what that format cannot say. What the driver
+// (docs/students/scenes.md, read with rst::parse_scene) plus what that format cannot say. What the driver
 // draws of the scene is decided here, once, for the trusted loader (grader/test_spec.cpp, at load
 // time: a scene the driver cannot draw is refused there) and for the drivers (scene_input.h).
 //

@@ -11,7 +11,7 @@
 
 namespace grader {
 
-// A classic mistake as a model (docs/grader.md): the reference driver run on `input` (a
+// A classic mistake as a model (docs/instructors/grader.md): the reference driver run on `input` (a
 // transformed copy of the test's input), or, when `input` is null, a transformation of the
 // reference's output that evaluate() applies itself.
 struct mistake_model {

@@ -1,6 +1,6 @@
 #pragma once
 
-// The classic mistakes (docs/grader.md) that are a transformation of the reference's OUTPUT,
+// The classic mistakes (docs/instructors/grader.md) that are a transformation of the reference's OUTPUT,
 // computed here; the others are a transformation of the INPUT, run by the reference driver
 // (mistakes_for in evaluation.h gives both).
 

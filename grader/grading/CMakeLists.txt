@@ -1,4 +1,4 @@
-# grader_grading: grading one submission (docs/grader.md, "Data flow"): intake, the reference
+# grader_grading: grading one submission (docs/instructors/grader.md, "Data flow"): intake, the reference
 # side built once and cached, the student's compile, the link plan, the sandboxed runs and the
 # trusted evaluation, into results (results/).
 add_library(grader_grading STATIC

@@ -1,6 +1,6 @@
 #pragma once
 
-// Grading one submission end to end (docs/grader.md, "Data flow"), as a sequence of stages:
+// Grading one submission end to end (docs/instructors/grader.md, "Data flow"), as a sequence of stages:
 // intake, the sandboxed compile of the student's task files (student_build.h), one driver per
 // variant (link_plan.h: the tasks a test names from the student, every other task file from the
 // reference), the sandboxed runs in batches and evaluate() on the trusted side (test_runs.h). The

@@ -87,7 +87,6 @@ kit_export export_kit(const manifest& kit, const fs::path& dir, int jobs, const 
   std::vector<std::string> files = build_source_files(contents, kit.root);
   list_files(contents, kit.root, contents.kit_files, contents.kit_trees, files);
   for (const std::string& file : files) copy_into(kit.root / file, dir / file);
-  for (const std::string& doc : contents.kit_docs) copy_into(kit.root / "docs" / doc, dir / "docs" / doc);
   copy_into(kit.root / contents.kit_readme, dir / "README.md");
 
   // The public tests with the reference's outputs for them and their mistake models; what the

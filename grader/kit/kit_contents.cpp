@@ -73,7 +73,6 @@ kit_contents load_kit_contents(const fs::path& file) {
   c.build_trees = paths_field(file, j, "build_trees");
   c.kit_files = paths_field(file, j, "kit_files");
   c.kit_trees = paths_field(file, j, "kit_trees");
-  c.kit_docs = paths_field(file, j, "kit_docs");
   c.left_out = paths_field(file, j, "left_out");
   c.kit_readme = path_field(file, j, "kit_readme");
   c.kit_workflow = path_field(file, j, "kit_workflow");

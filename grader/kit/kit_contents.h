@@ -16,7 +16,6 @@ struct kit_contents {
   std::vector<std::string> build_trees;  // the build's folders, taken whole (less left_out)
   std::vector<std::string> kit_files;    // the kit's besides, each taken when it exists
   std::vector<std::string> kit_trees;    // the kit's folders besides
-  std::vector<std::string> kit_docs;     // under docs/
   std::vector<std::string> left_out;     // inside the trees: never taken, with all under them
   std::string kit_readme;                // shipped as the kit's README.md
   std::string kit_workflow;              // shipped as .github/workflows/selftest.yml

@@ -1,6 +1,6 @@
 #pragma once
 
-// One run of a driver (`<driver> <input.json> <out-dir>`, docs/grader.md) in the sandbox, with a
+// One run of a driver (`<driver> <input.json> <out-dir>`, docs/instructors/grader.md) in the sandbox, with a
 // test's limits; afterwards the output folder is cleaned of anything but regular files, so the
 // trusted side never follows a link or opens a pipe the program left there.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// The precompiled headers of the grader's compiles (docs/performance.md#the-grader). The common one
+// The precompiled headers of the grader's compiles (docs/instructors/performance.md#the-grader). The common one
 // holds Eigen and the standard headers every task file uses. A larger one adds the kit headers a
 // stub includes (for A2's rasterizers: a2.h, barycentric.h and rasterizer.h, which bring in
 // OpenCV's core through texture.h); a file gets the largest whose kit headers it includes itself,

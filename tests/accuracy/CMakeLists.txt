@@ -1,4 +1,4 @@
-# Accuracy against exact ground truth (label "accuracy"); docs/accuracy.md.
+# Accuracy against exact ground truth (label "accuracy"); docs/students/accuracy.md.
 #   accuracy_tests  exact area coverage (framework/exact/coverage_area.h) and the sanity anchor: sample
 #                   patterns' coverage error on straight edges against published figures; the
 #                   error figures, heatmaps and error-time plots of the accuracy report; its ground

@@ -5,7 +5,7 @@
 #include "sample_pattern.h"
 
 // How well a sample pattern estimates the coverage of a pixel by a straight edge: the sanity
-// anchor of docs/accuracy.md, comparable with published figures for the standard patterns.
+// anchor of docs/students/accuracy.md, comparable with published figures for the standard patterns.
 //
 // An edge crosses the unit pixel at a uniformly random angle; its offset from the pixel's centre
 // is uniform over the range where it crosses the pixel. The pattern's estimate is the fraction

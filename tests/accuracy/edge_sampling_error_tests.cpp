@@ -1,4 +1,4 @@
-// The sanity anchor of docs/accuracy.md: the coverage error of sample patterns on straight edges,
+// The sanity anchor of docs/students/accuracy.md: the coverage error of sample patterns on straight edges,
 // against published figures for the standard multisample patterns.
 #include <catch2/catch.hpp>
 
@@ -13,7 +13,7 @@ struct published {
 
 // Mean absolute coverage error and worst case for straight edges at uniformly random angles and
 // offsets, as published for one sample at the centre, the Direct3D 11 standard patterns and a
-// 16 x 16 grid (docs/accuracy.md cites them).
+// 16 x 16 grid (docs/students/accuracy.md cites them).
 std::vector<published> published_figures() {
   return {{rst::sample_pattern::center(), .193, .500},     {rst::sample_pattern::standard(2), .120, .498},
           {rst::sample_pattern::standard(4), .070, .308},  {rst::sample_pattern::standard(8), .044, .226},

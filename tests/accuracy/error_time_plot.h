@@ -5,7 +5,7 @@
 #include <vector>
 
 // A plot of error against time on logarithmic axes, one curve per quality knob, each point
-// labelled with its setting (docs/accuracy.md). Drawn with OpenCV, written as PNG by the caller.
+// labelled with its setting (docs/students/accuracy.md). Drawn with OpenCV, written as PNG by the caller.
 namespace kit_accuracy {
 
 struct plot_point {

@@ -6,7 +6,7 @@
 #include "scene.h"
 #include "screen_geometry.h"
 
-// Ground truth images (docs/accuracy.md), black where nothing is drawn, as the scene pipeline
+// Ground truth images (docs/students/accuracy.md), black where nothing is drawn, as the scene pipeline
 // clears. Both use the exact core's snapped vertices (exact_raster.h), as the renderers measured
 // against them do.
 namespace kit_accuracy {

@@ -4,7 +4,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-// Per-pixel error of an image against its ground truth (docs/accuracy.md). Images are frame
+// Per-pixel error of an image against its ground truth (docs/students/accuracy.md). Images are frame
 // buffers: RGB floats in 0..255, row 0 = the top. A pixel's error is its largest channel
 // difference, as a fraction of full scale (0..1), so 1/255 is one step of an 8-bit image.
 namespace kit_accuracy {

@@ -6,7 +6,7 @@
 #include "screen_geometry.h"
 
 // One sample per pixel, at its centre, with the depth test, in three arithmetics (the
-// "arithmetic" knob of docs/accuracy.md):
+// "arithmetic" knob of docs/students/accuracy.md):
 //   fixed point  the exact core (exact_raster.h): vertices snapped to 1/256 pixel, integer edge
 //                functions, the top-left rule; watertight by construction;
 //   double, float  edge functions of the unsnapped vertices in that type, the top-left rule by

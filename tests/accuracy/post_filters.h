@@ -2,7 +2,7 @@
 
 #include "image_error.h"
 
-// Image filters of the anti-aliasing settings (docs/accuracy.md), on frames (RGB 0..255, row 0 =
+// Image filters of the anti-aliasing settings (docs/students/accuracy.md), on frames (RGB 0..255, row 0 =
 // the top). Borders repeat the edge pixels.
 namespace kit_accuracy {
 

@@ -6,7 +6,7 @@
 #include "scene.h"
 
 // A scene's triangles in screen space, each with one colour: the input of the ground truth and of
-// the accuracy report's own renderers (docs/accuracy.md). The same vertex stage as the scene
+// the accuracy report's own renderers (docs/students/accuracy.md). The same vertex stage as the scene
 // pipeline's (camera_matrices.h, the near-plane clip, the divide and the viewport), in the same
 // float arithmetic, so that both see the same triangles.
 namespace kit_accuracy {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Every path that README.md and docs/*.md name exists: `framework/course/rasterizer.h` in
-# backquotes (from the repository's root) and [text](relative/link.md) links (from the page's
-# folder). What a build, a grading or an export writes (build/, out/, a results folder, the
+# Every path that the project's pages name exists (README.md, docs/, the handouts, the grader's
+# pages): `framework/course/rasterizer.h` in backquotes (from the repository's root) and
+# [text](relative/link.md) links (from the page's folder; from the root for the kit's front page,
+# grader/kit_readme.md, which the kit ships as its README.md). What a build, a grading or an export writes (build/, out/, a results folder, the
 # exported kit's own files) is listed in generated_paths.txt, one prefix per line.
 # Usage: doc_paths.sh <repository root>; prints each missing path with its page, exits 1 if any.
 set -u
@@ -32,8 +33,9 @@ check() {  # page path-as-written path-to-test
   missing=$((missing + 1))
 }
 
-for page in README.md docs/*.md; do
+for page in README.md docs/*/*.md assignments/*/README.md grader/*.md grader/tests/README.md; do
   dir=$(dirname "$page")
+  [[ $page == grader/kit_readme.md ]] && dir=.
   # `a/b/c.h`, `a/b/`, `a/*.cpp`: a path from the root whose first part is a top-level entry.
   while IFS= read -r named; do
     named=${named%%[:#]*}
@@ -51,7 +53,7 @@ for page in README.md docs/*.md; do
   done < <(grep -o '\]([^) ]*)' "$page" | sed 's/^\](//; s/)$//')
 done
 if ((missing > 0)); then
-  echo "$missing paths named in README.md and docs/ do not exist"
+  echo "$missing paths named in the pages do not exist"
   exit 1
 fi
-echo "every path named in README.md and docs/ exists"
+echo "every path named in the pages exists"

@@ -1,4 +1,4 @@
-# The scene pipeline (label "effects", docs/effects.md): counters against hand-computed values,
+# The scene pipeline (label "effects", docs/students/effects.md): counters against hand-computed values,
 # buffers and attributes only for the effects called for, painter against depth test, warnings.
 add_executable(effects_tests effects_counters_tests.cpp effects_image_tests.cpp scene_warnings_tests.cpp
                              texture_sampling_tests.cpp)

@@ -1,4 +1,4 @@
-# The student kit (grader export-kit, docs/grader.md "The student kit"): an export holds the public
+# The student kit (grader export-kit, docs/instructors/grader.md "The student kit"): an export holds the public
 # tests with their expected outputs and nothing hidden, the scan finds each kind of planted leak,
 # and the grader in kit mode self-tests on the shipped outputs. That an exported kit configures,
 # builds and self-tests on its own, with this repository out of reach, is build_exported_kit.sh:

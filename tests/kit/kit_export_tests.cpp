@@ -189,10 +189,10 @@ TEST_CASE("function_bodies finds function bodies at namespace and class scope, n
 TEST_CASE("export-kit refuses a contents file with a missing or malformed field, naming it, before writing", "[kit]") {
   const nlohmann::json contents =
       nlohmann::json::parse(grader::read_file(repository().root / "grader" / "kit" / "contents.json"));
-  nlohmann::json without_docs = contents, malformed = contents;
-  without_docs.erase("kit_docs");
+  nlohmann::json without_trees = contents, malformed = contents;
+  without_trees.erase("kit_trees");
   malformed["left_out"]["paths"] = "grader/tests";
-  for (const auto& [field, broken] : {std::pair{std::string("\"kit_docs\""), without_docs},
+  for (const auto& [field, broken] : {std::pair{std::string("\"kit_trees\""), without_trees},
                                       std::pair{std::string("\"left_out.paths\""), malformed}}) {
     INFO(field);
     grader::temp_dir scratch("kit-contents-test-");
@@ -234,10 +234,10 @@ TEST_CASE("an exported kit holds the public tests with their outputs and nothing
   }
   CHECK(compressed > 0);
   CHECK(!e.kit.secrets.hidden_ids.empty());
-  for (const char* absent : {"reference", "tests", "grader/samples", "docs/grader.md", "run_tests.sh"})
+  for (const char* absent : {"reference", "tests", "grader/samples", "docs/instructors", "run_tests.sh"})
     CHECK_FALSE(fs::exists(kit / absent));
   for (const char* present : {"CMakeLists.txt", "README.md", "framework/kit.cmake", "grader/cli/main.cpp",
-                              "assignments/a2/inside_triangle.cpp", "docs/students.md"})
+                              "assignments/a2/inside_triangle.cpp", "docs/students/README.md"})
     CHECK(fs::exists(kit / present));
 
   // The GitHub Classroom check: setup.sh, then the self-test of every assignment with public tests.
@@ -318,7 +318,7 @@ TEST_CASE("the kit scan finds a planted reference body, hidden test id, hidden t
   }
   REQUIRE(hidden != nullptr);
   fs::copy_file(hidden->spec.file, kit / "grader" / "tests" / "a2" / hidden->spec.file.filename());
-  append(kit / "docs" / "students.md", "\nTry `grader selftest a2 --test " + hidden->spec.id + "`.\n");
+  append(kit / "docs" / "students" / "README.md", "\nTry `grader selftest a2 --test " + hidden->spec.id + "`.\n");
   // ... raw, compressed as the kit ships outputs, compressed under any name, and a gzip file the scan
   // cannot look into.
   const fs::path copied = kit / "grader" / "expected" / "a2" / "copied";
@@ -337,7 +337,7 @@ TEST_CASE("the kit scan finds a planted reference body, hidden test id, hidden t
   CHECK(names_leak(leaks, test_file, "has the name of a hidden test file"));
   CHECK(names_leak(leaks, test_file, "is the hidden test file"));
   CHECK(names_leak(leaks, test_file, "names the hidden test " + hidden->spec.id));
-  CHECK(names_leak(leaks, "docs/students.md", "names the hidden test " + hidden->spec.id));
+  CHECK(names_leak(leaks, "docs/students/README.md", "names the hidden test " + hidden->spec.id));
   CHECK(names_leak(leaks, "grader/expected/a2/copied/data.bin", "for the hidden test " + hidden->spec.id));
   for (const char* compressed : {"color.f32.gz", "other.bin"}) {
     CHECK(names_leak(leaks, std::string("grader/expected/a2/copied/") + compressed,

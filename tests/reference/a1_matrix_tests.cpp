@@ -1,4 +1,4 @@
-// The reference A1 matrices against values computed by hand (docs/conventions.md: right-handed,
+// The reference A1 matrices against values computed by hand (docs/students/conventions.md: right-handed,
 // camera looking down -z, n = -zNear, f = -zFar, NDC z = +1 at near and -1 at far).
 #include <catch2/catch.hpp>
 #include <cmath>

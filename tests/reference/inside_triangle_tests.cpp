@@ -1,4 +1,4 @@
-// The reference A2T1 insideTriangle and its top-left fill rule (docs/conventions.md: +y up, a
+// The reference A2T1 insideTriangle and its top-left fill rule (docs/students/conventions.md: +y up, a
 // pixel's centre is (x + 0.5, y + 0.5); with counter-clockwise order a left edge has dy < 0 and a
 // top edge dy == 0 && dx < 0; points exactly on a left or top edge are inside, on a right or
 // bottom edge outside). Then the same rule seen through draw() with the reference A2T2.

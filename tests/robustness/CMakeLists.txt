@@ -1,4 +1,4 @@
-# Hard cases of rasterization (label "robustness"); docs/robustness.md lists each case, the rule
+# Hard cases of rasterization (label "robustness"); docs/instructors/robustness.md lists each case, the rule
 # that decides it and the figure measured here.
 #   robustness_coverage_tests   coverage by the exact core (framework/exact/exact_raster.h), and the batched
 #                               core (exact_raster_batch.h) against the one-triangle path

@@ -1,5 +1,5 @@
 // Hard cases of triangle coverage for the exact core (framework/exact/exact_raster.h), each with its
-// answer: docs/robustness.md lists them with the rule that decides each.
+// answer: docs/instructors/robustness.md lists them with the rule that decides each.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>

@@ -3,7 +3,7 @@
 // How finely the kit's float depth buffer separates two surfaces: walls facing the camera drawn
 // through the whole pipeline with the reference A1 projection and A2 rasterize_triangle. Used by
 // the robustness tests and by the depth_precision command, which prints the tables of
-// docs/robustness.md.
+// docs/instructors/robustness.md.
 
 #include <Eigen/Core>
 #include <algorithm>

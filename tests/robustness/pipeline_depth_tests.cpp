@@ -1,9 +1,9 @@
 // Depth: the float depth buffer with depth = (1 - z_ndc) / 2 (framework/course/viewport.h) and the
-// strict less-than test (docs/conventions.md: a fragment passes when its depth is less than the
+// strict less-than test (docs/students/conventions.md: a fragment passes when its depth is less than the
 // stored one, so ties keep the earlier fragment). Two surfaces a distance delta apart keep their
 // order while delta is above the smallest separable distance, about 2^-24 d^2 / zNear at distance
 // d from the eye (d well before zFar); below it they get the same depth and the one drawn first
-// stays. The depth_precision command prints the table (docs/robustness.md).
+// stays. The depth_precision command prints the table (docs/instructors/robustness.md).
 #include <catch2/catch.hpp>
 
 #include "depth_precision.h"

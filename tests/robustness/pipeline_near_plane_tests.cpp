@@ -1,5 +1,5 @@
 // Vertices behind the camera and triangles crossing the near plane (framework/course/clip.h clips against
-// the near plane only; docs/conventions.md). The correct answer: only the part of the triangle
+// the near plane only; docs/students/conventions.md). The correct answer: only the part of the triangle
 // with z_view <= -zNear is drawn, as one convex polygon; no vertex with w >= -zNear (at or behind
 // the camera plane, or between it and the near plane) reaches the divide and the viewport.
 #include <algorithm>

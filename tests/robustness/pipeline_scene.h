@@ -81,7 +81,7 @@ inline coverage_check compare_coverage(const rst::rasterizer& r, const std::vect
 }
 
 // The depth the kit gives a view-space point at distance d in front of the eye
-// (docs/conventions.md): NDC z = (n + f) / (n - f) - 2 n f / ((n - f) z) with n = -zNear,
+// (docs/students/conventions.md): NDC z = (n + f) / (n - f) - 2 n f / ((n - f) z) with n = -zNear,
 // f = -zFar, z = -d, and depth = (1 - NDC z) / 2, which simplifies to
 // zFar (d - zNear) / (d (zFar - zNear)).
 inline double exact_depth(double d, double z_near, double z_far) {

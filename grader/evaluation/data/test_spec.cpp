@@ -226,7 +226,7 @@ void check_scene_input(const checker& c, test_spec& t) {
   c.only_keys(in, "input.", {"kind", "scene", "scene_file", "angle", "rotation_axis", "sample_pattern", "transform_screen"});
   if (in.contains("scene") == in.contains("scene_file"))
     c.fail("input.scene",
-           "give either \"scene\" (a scene, docs/scenes.md) or \"scene_file\" (a scene file of the repository, "
+           "give either \"scene\" (a scene, docs/students/scenes.md) or \"scene_file\" (a scene file of the repository, "
            "e.g. \"scenes/a2_two_triangles.json\"), not both or neither");
   rst::scene scene;
   json inline_scene;
@@ -246,7 +246,7 @@ void check_scene_input(const checker& c, test_spec& t) {
     inline_scene = json::parse(text);
   } else {
     inline_scene = in["scene"];
-    if (!inline_scene.is_object()) c.fail("input.scene", "expected a scene (docs/scenes.md), an object");
+    if (!inline_scene.is_object()) c.fail("input.scene", "expected a scene (docs/students/scenes.md), an object");
     try {
       scene = rst::parse_scene(inline_scene.dump(), t.file.string() + ": input.scene");
     } catch (const rst::scene_error& e) {

@@ -1,6 +1,6 @@
 #pragma once
 
-// A grader test, as written in a test file (docs/grader.md). Tests are data: an instructor adds a
+// A grader test, as written in a test file (docs/instructors/grader.md). Tests are data: an instructor adds a
 // test by adding a file under grader/tests/<assignment>/ (or a folder given with --tests).
 
 #include <filesystem>

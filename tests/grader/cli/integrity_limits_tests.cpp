@@ -1,5 +1,5 @@
-// Whole gradings against the limits of a test's run and the batch's own files (docs/grader.md,
-// "Limits"; docs/instructors.md, "Batch"): processes that together use more memory than a test
+// Whole gradings against the limits of a test's run and the batch's own files (docs/instructors/grader.md,
+// "Limits"; docs/instructors/README.md, "Batch"): processes that together use more memory than a test
 // may, and a batch of submissions whose names collide with the gradebook, look like spreadsheet
 // formulas or are not UTF-8.
 #include <catch2/catch.hpp>

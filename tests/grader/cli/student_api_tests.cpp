@@ -1,4 +1,4 @@
-// The wall around the student API (docs/students.md, "What your code may use"): a task file that
+// The wall around the student API (docs/students/README.md, "What your code may use"): a task file that
 // includes an engine header (the exact core, the pipeline's shading or sampling helpers, the
 // scene code, the app) does not compile, in the kit's build and in the grader, and the message
 // names the header and says it is not part of the student API.

@@ -9,5 +9,5 @@
 #include <vector>
 
 // Every problem found, one sentence each naming the field; empty when the file is valid.
-// strict: also require exactly the fields the grader promises to write (docs/grader.md).
+// strict: also require exactly the fields the grader promises to write (docs/instructors/grader.md).
 std::vector<std::string> gradescope_schema_errors(const nlohmann::json& results, bool strict = true);

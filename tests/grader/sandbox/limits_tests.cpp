@@ -1,4 +1,4 @@
-// The limits of a whole run, not of each process (docs/grader.md, "Limits"): memory and processes
+// The limits of a whole run, not of each process (docs/instructors/grader.md, "Limits"): memory and processes
 // for all of a run's processes together (its cgroup), the sizes of the sandbox's writable
 // folders, and a zip's real size and its file's size. Against hostile_program.cpp, as a driver.
 #include <fcntl.h>
