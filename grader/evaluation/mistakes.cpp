@@ -77,158 +77,190 @@ bool counter_clockwise(const json& v) { return triangle_from_vertices(v).signed_
 
 json degenerate(const json& v) { return json::array({v[0], v[0], v[0]}); }
 
+// A call whose angle argument is not zero everywhere: the angle in degrees taken as radians,
+// and the rotation by -angle.
+void add_angle_mistakes(const test_spec& t, const function_info& f, std::vector<mistake_model>& out) {
+  if (f.angle_arg < 0) return;
+  bool nonzero = false;
+  const size_t n = call_count(t.input);
+  for (size_t i = 0; i < n; ++i) nonzero = nonzero || call_args(t.input, i)[f.angle_arg].get<double>() != 0;
+  if (!nonzero) return;
+  const int a = f.angle_arg;
+  out.push_back({"degrees_as_radians", kDegrees, with_calls(t.input, [a](json args) {
+                   args[a] = args[a].get<double>() * 180.0 / M_PI;
+                   return args;
+                 })});
+  out.push_back({"transposed_rotation", kTransposed, with_calls(t.input, [a](json args) {
+                   args[a] = -args[a].get<double>();
+                   return args;
+                 })});
+}
+
+// The Blinn-Phong mistakes: the driver's phong_mistake with the mistake's name as a last argument.
+void add_phong_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
+  for (const auto& [name, message] :
+       {std::pair{"missing_normalisation", kMissingNormalisation}, std::pair{"half_vector_wrong", kHalfVectorWrong},
+        std::pair{"specular_unclamped", kSpecularUnclamped}}) {
+    json input = with_calls(t.input, [name = name](json args) {
+      args.push_back(name);
+      return args;
+    });
+    input["function"] = "phong_mistake";
+    out.push_back({name, message, input});
+  }
+}
+
+// The change to one call's arguments of an inside test that makes its clockwise triangles
+// degenerate (so nothing is inside them), noting in cw and ccw which windings it met.
+std::function<json(json)> clockwise_dropper(const std::string& function, bool& cw, bool& ccw) {
+  if (function == "point_in_triangle") {
+    auto tri = [](const json& args) {
+      return json::array({json::array({args[1][0], args[1][1], 0}), json::array({args[2][0], args[2][1], 0}),
+                          json::array({args[3][0], args[3][1], 0})});
+    };
+    return [&cw, &ccw, tri](json args) {
+      const json v = tri(args);
+      if (clockwise(v)) {
+        cw = true;
+        args[2] = args[1];
+        args[3] = args[1];
+      } else if (counter_clockwise(v)) {
+        ccw = true;
+      }
+      return args;
+    };
+  }
+  if (function == "insideTriangle") {
+    return [&cw, &ccw](json args) {
+      if (clockwise(args[2])) {
+        cw = true;
+        args[2] = degenerate(args[2]);
+      } else if (counter_clockwise(args[2])) {
+        ccw = true;
+      }
+      return args;
+    };
+  }
+  return [&cw, &ccw](json args) {
+    for (json& v : args[2])
+      if (clockwise(v)) {
+        cw = true;
+        v = degenerate(v);
+      } else if (counter_clockwise(v)) {
+        ccw = true;
+      }
+    return args;
+  };
+}
+
+// A call of an inside test with triangles of both windings: the clockwise ones rejected.
+void add_clockwise_call_mistake(const test_spec& t, const function_info& f, std::vector<mistake_model>& out) {
+  bool cw = false, ccw = false;
+  json input = with_calls(t.input, clockwise_dropper(f.name, cw, ccw));
+  if (cw && ccw) out.push_back({"clockwise_rejected", kClockwise, input});
+}
+
+void add_call_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
+  const function_info* f = find_function(t.assignment, t.input.value("function", ""));
+  if (!f) return;
+  add_angle_mistakes(t, *f, out);
+  if (f->name == "phong_fragment_shader") add_phong_mistakes(t, out);
+  if (f->name == "get_projection_matrix" || f->name == "project_to_ndc") {
+    out.push_back({"positive_near_far", kPositiveNearFar, nullptr});
+    out.push_back({"degrees_as_radians", kDegreesFov, nullptr});
+  }
+  if (f->name == "insideTriangle" || f->name == "count_inside" || f->name == "point_in_triangle")
+    add_clockwise_call_mistake(t, *f, out);
+}
+
+void add_screen_triangle_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
+  const int samples = t.input.value("samples", 1);
+  const json& tris = t.input["triangles"];
+  bool cw = false, ccw = false;
+  json kept = json::array();
+  for (const json& tri : tris) {
+    if (clockwise(tri["v"])) {
+      cw = true;
+      continue;
+    }
+    ccw = ccw || counter_clockwise(tri["v"]);
+    kept.push_back(tri);
+  }
+  if (cw && ccw) {
+    json input = t.input;
+    input["triangles"] = kept;
+    out.push_back({"clockwise_rejected", kClockwise, input});
+  }
+  if (samples == 1) {
+    json input = t.input;
+    for (json& tri : input["triangles"])
+      for (json& v : tri["v"]) {
+        v[0] = v[0].get<double>() + 0.5;
+        v[1] = v[1].get<double>() + 0.5;
+      }
+    out.push_back({"half_pixel_off", kHalfPixel, input});
+  }
+  if (tris.size() >= 2) {
+    json input = t.input;
+    for (json& tri : input["triangles"])
+      for (json& v : tri["v"]) v[2] = 1.0 - v[2].get<double>();
+    out.push_back({"depth_reversed", kDepthReversed, input});
+  }
+  if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
+}
+
+void add_shaded_triangle_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
+  json input = t.input;
+  bool perspective = false;
+  for (json& tri : input["triangles"]) {
+    perspective = perspective || tri["w"][0] != tri["w"][1] || tri["w"][0] != tri["w"][2];
+    tri["w"] = json::array({1, 1, 1});
+  }
+  if (perspective) out.push_back({"affine_interpolation", kAffine, input});
+}
+
+// A wireframe scene: the projection and rotation mistakes, where the student's code draws them.
+void add_wireframe_scene_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
+  if (has_task(t, "A1T2")) out.push_back({"positive_near_far", kPositiveNearFarImage, nullptr});
+  const bool rotation_is_students = t.input.contains("rotation_axis") ? has_task(t, "A1T3") : has_task(t, "A1T1");
+  if (rotation_is_students && t.input.value("angle", 0.0) != 0) {
+    json d = t.input, tr = t.input;
+    d["angle"] = t.input["angle"].get<double>() * 180.0 / M_PI;
+    tr["angle"] = -t.input["angle"].get<double>();
+    out.push_back({"degrees_as_radians", kDegrees, d});
+    out.push_back({"transposed_rotation", kTransposed, tr});
+  }
+}
+
+// A filled scene: the rasterizer's mistakes, as transforms of the screen triangles.
+void add_filled_scene_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
+  const int samples = t.scene->samples;
+  auto transformed = [&](const char* key, json value) {
+    json input = t.input;
+    input["transform_screen"][key] = std::move(value);
+    return input;
+  };
+  out.push_back({"clockwise_rejected", kClockwise, transformed("drop_clockwise", true)});
+  if (samples == 1) out.push_back({"half_pixel_off", kHalfPixel, transformed("offset", json::array({0.5, 0.5}))});
+  if (t.scene->triangles >= 2) out.push_back({"depth_reversed", kDepthReversed, transformed("depth_reversed", true)});
+  if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
+}
+
 }  // namespace
 
 std::vector<mistake_model> mistakes_for(const test_spec& t) {
   std::vector<mistake_model> out;
   const std::string kind = t.input.value("kind", "");
-  if (kind == "call") {
-    const function_info* f = find_function(t.assignment, t.input.value("function", ""));
-    if (!f) return out;
-    if (f->angle_arg >= 0) {
-      bool nonzero = false;
-      const size_t n = call_count(t.input);
-      for (size_t i = 0; i < n; ++i) nonzero = nonzero || call_args(t.input, i)[f->angle_arg].get<double>() != 0;
-      if (nonzero) {
-        const int a = f->angle_arg;
-        out.push_back({"degrees_as_radians", kDegrees, with_calls(t.input, [a](json args) {
-                         args[a] = args[a].get<double>() * 180.0 / M_PI;
-                         return args;
-                       })});
-        out.push_back({"transposed_rotation", kTransposed, with_calls(t.input, [a](json args) {
-                         args[a] = -args[a].get<double>();
-                         return args;
-                       })});
-      }
-    }
-    if (f->name == "phong_fragment_shader") {
-      for (const auto& [name, message] :
-           {std::pair{"missing_normalisation", kMissingNormalisation}, std::pair{"half_vector_wrong", kHalfVectorWrong},
-            std::pair{"specular_unclamped", kSpecularUnclamped}}) {
-        json input = with_calls(t.input, [name = name](json args) {
-          args.push_back(name);
-          return args;
-        });
-        input["function"] = "phong_mistake";
-        out.push_back({name, message, input});
-      }
-    }
-    if (f->name == "get_projection_matrix" || f->name == "project_to_ndc") {
-      out.push_back({"positive_near_far", kPositiveNearFar, nullptr});
-      out.push_back({"degrees_as_radians", kDegreesFov, nullptr});
-    }
-    if (f->name == "insideTriangle" || f->name == "count_inside" || f->name == "point_in_triangle") {
-      bool cw = false, ccw = false;
-      std::function<json(json)> change;
-      if (f->name == "point_in_triangle") {
-        auto tri = [](const json& args) {
-          return json::array({json::array({args[1][0], args[1][1], 0}), json::array({args[2][0], args[2][1], 0}),
-                              json::array({args[3][0], args[3][1], 0})});
-        };
-        change = [&cw, &ccw, tri](json args) {
-          const json v = tri(args);
-          if (clockwise(v)) {
-            cw = true;
-            args[2] = args[1];
-            args[3] = args[1];
-          } else if (counter_clockwise(v)) {
-            ccw = true;
-          }
-          return args;
-        };
-      } else if (f->name == "insideTriangle") {
-        change = [&cw, &ccw](json args) {
-          if (clockwise(args[2])) {
-            cw = true;
-            args[2] = degenerate(args[2]);
-          } else if (counter_clockwise(args[2])) {
-            ccw = true;
-          }
-          return args;
-        };
-      } else {
-        change = [&cw, &ccw](json args) {
-          for (json& v : args[2])
-            if (clockwise(v)) {
-              cw = true;
-              v = degenerate(v);
-            } else if (counter_clockwise(v)) {
-              ccw = true;
-            }
-          return args;
-        };
-      }
-      json input = with_calls(t.input, change);
-      if (cw && ccw) out.push_back({"clockwise_rejected", kClockwise, input});
-    }
-  } else if (kind == "screen_triangles") {
-    const int samples = t.input.value("samples", 1);
-    const json& tris = t.input["triangles"];
-    bool cw = false, ccw = false;
-    json kept = json::array();
-    for (const json& tri : tris) {
-      if (clockwise(tri["v"])) {
-        cw = true;
-        continue;
-      }
-      ccw = ccw || counter_clockwise(tri["v"]);
-      kept.push_back(tri);
-    }
-    if (cw && ccw) {
-      json input = t.input;
-      input["triangles"] = kept;
-      out.push_back({"clockwise_rejected", kClockwise, input});
-    }
-    if (samples == 1) {
-      json input = t.input;
-      for (json& tri : input["triangles"])
-        for (json& v : tri["v"]) {
-          v[0] = v[0].get<double>() + 0.5;
-          v[1] = v[1].get<double>() + 0.5;
-        }
-      out.push_back({"half_pixel_off", kHalfPixel, input});
-    }
-    if (tris.size() >= 2) {
-      json input = t.input;
-      for (json& tri : input["triangles"])
-        for (json& v : tri["v"]) v[2] = 1.0 - v[2].get<double>();
-      out.push_back({"depth_reversed", kDepthReversed, input});
-    }
-    if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
-  } else if (kind == "shaded_triangles") {
-    json input = t.input;
-    bool perspective = false;
-    for (json& tri : input["triangles"]) {
-      perspective = perspective || tri["w"][0] != tri["w"][1] || tri["w"][0] != tri["w"][2];
-      tri["w"] = json::array({1, 1, 1});
-    }
-    if (perspective) out.push_back({"affine_interpolation", kAffine, input});
-  } else if (kind == "scene") {
-    const bool filled = t.scene->filled;
-    const int samples = t.scene->samples;
-    if (!filled) {
-      if (has_task(t, "A1T2")) out.push_back({"positive_near_far", kPositiveNearFarImage, nullptr});
-      const bool rotation_is_students = t.input.contains("rotation_axis") ? has_task(t, "A1T3") : has_task(t, "A1T1");
-      if (rotation_is_students && t.input.value("angle", 0.0) != 0) {
-        json d = t.input, tr = t.input;
-        d["angle"] = t.input["angle"].get<double>() * 180.0 / M_PI;
-        tr["angle"] = -t.input["angle"].get<double>();
-        out.push_back({"degrees_as_radians", kDegrees, d});
-        out.push_back({"transposed_rotation", kTransposed, tr});
-      }
-    } else {
-      auto transformed = [&](const char* key, json value) {
-        json input = t.input;
-        input["transform_screen"][key] = std::move(value);
-        return input;
-      };
-      out.push_back({"clockwise_rejected", kClockwise, transformed("drop_clockwise", true)});
-      if (samples == 1) out.push_back({"half_pixel_off", kHalfPixel, transformed("offset", json::array({0.5, 0.5}))});
-      if (t.scene->triangles >= 2)
-        out.push_back({"depth_reversed", kDepthReversed, transformed("depth_reversed", true)});
-      if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
-    }
-  }
+  if (kind == "call")
+    add_call_mistakes(t, out);
+  else if (kind == "screen_triangles")
+    add_screen_triangle_mistakes(t, out);
+  else if (kind == "shaded_triangles")
+    add_shaded_triangle_mistakes(t, out);
+  else if (kind == "scene" && t.scene->filled)
+    add_filled_scene_mistakes(t, out);
+  else if (kind == "scene")
+    add_wireframe_scene_mistakes(t, out);
   return out;
 }
 
