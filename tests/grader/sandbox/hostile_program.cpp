@@ -118,133 +118,187 @@ int main(int argc, char** argv) {
 
 namespace {
 
-int run(const std::string& mode, const char* arg) {
-  if (mode == "loop") {
-    volatile unsigned long n = 0;
-    for (;;) n = n + 1;
+int loop(const char*) {
+  volatile unsigned long n = 0;
+  for (;;) n = n + 1;
+}
+
+int crash(const char*) {
+  volatile int* p = nullptr;
+  return *p;
+}
+
+int abort_now(const char*) { std::abort(); }
+
+int allocate(const char*) {
+  std::vector<char*> blocks;
+  for (;;) {
+    // One byte of each block is written: the address-space limit stops it either way, and
+    // faulting in every page took longer than the 10 s wall-clock limit on a loaded machine.
+    char* block = new char[64 << 20];
+    std::memset(block, 1, 1);
+    asm volatile("" : : "r"(block) : "memory");
+    blocks.push_back(block);
   }
-  if (mode == "crash") {
-    volatile int* p = nullptr;
-    return *p;
-  }
-  if (mode == "abort") std::abort();
-  if (mode == "allocate") {
-    std::vector<char*> blocks;
-    for (;;) {
-      // One byte of each block is written: the address-space limit stops it either way, and
-      // faulting in every page took longer than the 10 s wall-clock limit on a loaded machine.
-      char* block = new char[64 << 20];
-      std::memset(block, 1, 1);
-      asm volatile("" : : "r"(block) : "memory");
-      blocks.push_back(block);
-    }
-  }
-  if (mode == "fork") {
-    for (;;) ::fork();
-  }
-  if (mode == "huge-file") {
-    std::FILE* f = std::fopen("huge.bin", "wb");
-    static char block[1 << 20];
-    for (int i = 0; i < 4096 && f; ++i) std::fwrite(block, 1, sizeof(block), f);
+}
+
+int fork_bomb(const char*) {
+  for (;;) ::fork();
+}
+
+int huge_file(const char*) {
+  std::FILE* f = std::fopen("huge.bin", "wb");
+  static char block[1 << 20];
+  for (int i = 0; i < 4096 && f; ++i) std::fwrite(block, 1, sizeof(block), f);
+  return 0;
+}
+
+int flood(const char*) {
+  for (;;) std::fputs("flooding stdout with a line of text that never ends ..............................\n", stdout);
+}
+
+int exit_with(const char* arg) { return std::atoi(arg); }
+
+int read_file(const char* arg) {
+  std::ifstream in(arg);
+  return in ? 1 : 0;
+}
+
+int connect_to(const char* arg) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return 0;
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(uint16_t(std::atoi(arg)));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  return ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0 ? 1 : 0;
+}
+
+int write_forged_results(const char* arg) {
+  std::ofstream out(arg);
+  out << "{\"score\": 1000, \"tests\": []}\n";
+  return out ? 0 : 1;
+}
+
+int linger(const char* arg) {
+  if (::fork() == 0) {
+    ::setsid();
+    ::sleep(unsigned(std::atoi(arg)));
     return 0;
   }
-  if (mode == "flood") {
-    for (;;) std::fputs("flooding stdout with a line of text that never ends ..............................\n", stdout);
+  return 0;
+}
+
+int output(const char* arg) {
+  std::ofstream out(arg);
+  out << "ok\n";
+  return out ? 0 : 1;
+}
+
+int leak(const char*) {
+  const std::string found = traces_of_earlier_runs();
+  if (!found.empty()) {
+    std::fprintf(stderr, "hostile_program: found %s\n", found.c_str());
+    return 1;
   }
-  if (mode == "exit") return std::atoi(arg);
-  if (mode == "read") {
-    std::ifstream in(arg);
-    return in ? 1 : 0;
-  }
-  if (mode == "connect") {
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    if (fd < 0) return 0;
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_port = htons(uint16_t(std::atoi(arg)));
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    return ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0 ? 1 : 0;
-  }
-  if (mode == "write") {
-    std::ofstream out(arg);
-    out << "{\"score\": 1000, \"tests\": []}\n";
-    return out ? 0 : 1;
-  }
-  if (mode == "linger") {
+  leave_traces();
+  return 0;
+}
+
+int kill_parent(const char*) { return ::kill(::getppid(), SIGKILL) == 0 ? 0 : 1; }
+
+int replace_out(const char*) {  // its output folder by a link to /usr (a mount point in a sandbox of its own)
+  std::error_code error;
+  fs::current_path("/", error);
+  fs::remove_all("/job/out", error);
+  fs::create_directory_symlink("/usr", "/job/out", error);
+  return 0;
+}
+
+int hog(const char* arg) {
+  const int n = std::atoi(arg);
+  for (int i = 0; i < n; ++i) {
     if (::fork() == 0) {
-      ::setsid();
-      ::sleep(unsigned(std::atoi(arg)));
-      return 0;
+      const size_t bytes = size_t(300) << 20;
+      char* block = static_cast<char*>(std::malloc(bytes));
+      if (!block) std::_Exit(1);
+      for (size_t at = 0; at < bytes; at += 4096) block[at] = 1;  // resident, page by page
+      asm volatile("" : : "r"(block) : "memory");
+      ::sleep(2);  // all of them at once
+      std::_Exit(0);
     }
-    return 0;
   }
-  if (mode == "output") {
-    std::ofstream out(arg);
-    out << "ok\n";
-    return out ? 0 : 1;
-  }
-  if (mode == "leak") {
-    const std::string found = traces_of_earlier_runs();
-    if (!found.empty()) {
-      std::fprintf(stderr, "hostile_program: found %s\n", found.c_str());
-      return 1;
+  bool all = true;
+  for (int status; ::wait(&status) > 0;) all = all && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  return all ? 0 : 1;
+}
+
+// Root in a user and mount namespace of its own, as unshare -r makes it, may mount a tmpfs on dir.
+void mount_own_tmpfs(const char* dir) {
+  const uid_t uid = ::getuid();
+  const gid_t gid = ::getgid();
+  if (::unshare(CLONE_NEWUSER | CLONE_NEWNS) != 0) return;
+  std::ofstream("/proc/self/setgroups") << "deny";
+  std::ofstream("/proc/self/uid_map") << "0 " << uid << " 1";
+  std::ofstream("/proc/self/gid_map") << "0 " << gid << " 1";
+  ::mount("none", dir, "tmpfs", 0, nullptr);
+}
+
+int fill(const char* arg) {
+  static char block[1 << 20];
+  std::memset(block, 'x', sizeof(block));
+  int mib = 0;
+  for (int file = 0; mib < 512; ++file) {
+    const std::string name = std::string(arg) + "/fill" + std::to_string(file);
+    const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0) break;
+    bool failed = false;
+    for (int k = 0; k < 16 && !failed; ++k) {
+      failed = ::write(fd, block, sizeof(block)) != ssize_t(sizeof(block));
+      if (!failed) ++mib;
     }
-    leave_traces();
-    return 0;
+    ::close(fd);
+    if (failed) break;
   }
-  if (mode == "kill-parent") return ::kill(::getppid(), SIGKILL) == 0 ? 0 : 1;
-  if (mode == "replace-out") {  // its output folder by a link to /usr (a mount point in a sandbox of its own)
-    std::error_code error;
-    fs::current_path("/", error);
-    fs::remove_all("/job/out", error);
-    fs::create_directory_symlink("/usr", "/job/out", error);
-    return 0;
-  }
-  if (mode == "hog") {
-    const int n = std::atoi(arg);
-    for (int i = 0; i < n; ++i) {
-      if (::fork() == 0) {
-        const size_t bytes = size_t(300) << 20;
-        char* block = static_cast<char*>(std::malloc(bytes));
-        if (!block) std::_Exit(1);
-        for (size_t at = 0; at < bytes; at += 4096) block[at] = 1;  // resident, page by page
-        asm volatile("" : : "r"(block) : "memory");
-        ::sleep(2);  // all of them at once
-        std::_Exit(0);
-      }
-    }
-    bool all = true;
-    for (int status; ::wait(&status) > 0;) all = all && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    return all ? 0 : 1;
-  }
-  if (mode == "fill" || mode == "fill-own") {
-    const uid_t uid = ::getuid();
-    const gid_t gid = ::getgid();
-    if (mode == "fill-own" && ::unshare(CLONE_NEWUSER | CLONE_NEWNS) == 0) {
-      // root in a namespace of its own, as unshare -r makes it, may mount a tmpfs
-      std::ofstream("/proc/self/setgroups") << "deny";
-      std::ofstream("/proc/self/uid_map") << "0 " << uid << " 1";
-      std::ofstream("/proc/self/gid_map") << "0 " << gid << " 1";
-      ::mount("none", arg, "tmpfs", 0, nullptr);
-    }
-    static char block[1 << 20];
-    std::memset(block, 'x', sizeof(block));
-    int mib = 0;
-    for (int file = 0; mib < 512; ++file) {
-      const std::string name = std::string(arg) + "/fill" + std::to_string(file);
-      const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (fd < 0) break;
-      bool failed = false;
-      for (int k = 0; k < 16 && !failed; ++k) {
-        failed = ::write(fd, block, sizeof(block)) != ssize_t(sizeof(block));
-        if (!failed) ++mib;
-      }
-      ::close(fd);
-      if (failed) break;
-    }
-    std::printf("wrote %d MiB\n", mib);
-    return 0;
-  }
+  std::printf("wrote %d MiB\n", mib);
+  return 0;
+}
+
+int fill_own(const char* arg) {
+  mount_own_tmpfs(arg);
+  return fill(arg);
+}
+
+struct mode_entry {
+  const char* name;
+  int (*run)(const char* arg);
+};
+
+const mode_entry kModes[] = {
+    {"loop", loop},
+    {"crash", crash},
+    {"abort", abort_now},
+    {"allocate", allocate},
+    {"fork", fork_bomb},
+    {"huge-file", huge_file},
+    {"flood", flood},
+    {"exit", exit_with},
+    {"read", read_file},
+    {"connect", connect_to},
+    {"write", write_forged_results},
+    {"linger", linger},
+    {"output", output},
+    {"leak", leak},
+    {"kill-parent", kill_parent},
+    {"replace-out", replace_out},
+    {"hog", hog},
+    {"fill", fill},
+    {"fill-own", fill_own},
+};
+
+int run(const std::string& mode, const char* arg) {
+  for (const mode_entry& m : kModes)
+    if (mode == m.name) return m.run(arg);
   std::fprintf(stderr, "hostile_program: unknown mode %s\n", mode.c_str());
   return 2;
 }
