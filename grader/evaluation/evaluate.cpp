@@ -96,6 +96,146 @@ std::string credit_line(const test_spec& t, double fraction) {
                      t.points, t.points == 1 ? "" : "s", t.metric.full_credit_at, t.metric.zero_credit_at);
 }
 
+// The score's lines: the metric's summary and the credit, the pixels that are not finite, and
+// the details (of a test not passed, or the notes of one passed).
+std::string outcome_lines(const test_spec& t, const metric_outcome& outcome, double fraction, const driver_output& y,
+                          const driver_output& e) {
+  std::string message = outcome.summary + ".\n" + credit_line(t, fraction) + "\n";
+  if (y.image && y.image->non_finite)
+    message += fmt::format(
+        "  {} pixels have a NaN or infinite colour (the first at ({}, {})): they count as wrong; "
+        "look for a division by zero.\n",
+        y.image->non_finite, y.image->first_non_finite_x, y.image->first_non_finite_y);
+  if (fraction < 1) {
+    message += outcome.details;
+    if (y.image && all_black(*y.image) && !all_black(*e.image)) message += nothing_drawn_hint(t) + "\n";
+  } else if (outcome.details.find("note:") != std::string::npos) {
+    message += outcome.details;
+  }
+  return message;
+}
+
+// The output of mistake model i: computed from the reference's output (an output model), or
+// read from the reference's run of the model's input (from_reference is then set). A file that
+// cannot be read adds a note to message.
+std::optional<driver_output> mistake_output(const test_spec& test, const std::vector<mistake_model>& mistakes,
+                                            const std::vector<std::filesystem::path>& mistake_outs, size_t i,
+                                            const driver_output& e, bool& from_reference, std::string& message) {
+  std::optional<driver_output> model;
+  if (mistakes[i].input.is_null()) {
+    model = output_model(mistakes[i], test, e);
+  } else if (i < mistake_outs.size() && !mistake_outs[i].empty()) {
+    read_result r = read_output(mistake_outs[i], test, output_files::raw_or_gzip);
+    if (r.output && !r.output->threw) model = std::move(r.output);
+    // A shipped file that cannot be read (a corrupt .gz) would silently name no mistake.
+    if (!r.output)
+      message += "note: the grader cannot read its outputs for the mistake " + mistakes[i].id + ": " + r.error + "\n";
+    from_reference = true;
+  }
+  return model;
+}
+
+// The mistake whose model the student's output matches best (within full credit), if any.
+const mistake_model* closest_mistake(const test_spec& test, const driver_output& y, const driver_output& e,
+                                     const coverage_map& map, const std::vector<mistake_model>& mistakes,
+                                     const std::vector<std::filesystem::path>& mistake_outs, std::string& message) {
+  const bool coverage = test.metric.kind == "coverage";
+  double best = 0;
+  const mistake_model* named = nullptr;
+  for (size_t i = 0; i < mistakes.size(); ++i) {
+    bool from_reference = false;
+    const std::optional<driver_output> model =
+        mistake_output(test, mistakes, mistake_outs, i, e, from_reference, message);
+    if (!model || empty_output(*model)) continue;
+    // A model that the test cannot tell from the right answer names nothing.
+    if (credit(compare(test, *model, e, &map, false, false).errors, test.metric) >= 1) continue;
+    const coverage_map model_map = coverage && from_reference
+                                       ? classify_for(test, geometry_of(mistakes[i].input, *model), *model->image)
+                                       : coverage_map{};
+    const double errors = compare(test, y, *model, from_reference ? &model_map : &map, from_reference, false).errors;
+    if (errors <= test.metric.full_credit_at && (!named || errors < best)) {
+      named = &mistakes[i];
+      best = errors;
+    }
+  }
+  return named;
+}
+
+// The pictures of a test not passed: as text when they are small, else PNG files in image_dir
+// (added to ev.images).
+std::string pictures(evaluation& ev, const test_spec& test, const image_data& y, const image_data& e,
+                     const pixel_report& pixels, const std::vector<screen_triangle>& geometry,
+                     const std::filesystem::path& image_dir) {
+  std::vector<Eigen::Vector3d> palette;
+  for (const screen_triangle& t : geometry) palette.push_back(t.color);
+  if (palette.empty()) palette.push_back(Eigen::Vector3d(255, 255, 255));
+  if (ascii_sized(e.width, e.height)) return ascii_triple(y, e, pixels, palette);
+  if (image_dir.empty()) return "";
+  std::string error;
+  if (auto triple = write_png_triple(image_dir, test.id, y, e, pixels, error)) {
+    ev.images.push_back(*triple);
+    return std::string("Pictures: yours, expected, difference (") + legend_png + ").\n";
+  }
+  return "(the pictures could not be written: " + error + ")\n";
+}
+
+// Scores the student's output y against the reference's e, names the closest mistake and adds
+// the pictures.
+void score(evaluation& ev, const test_spec& test, const driver_output& y, const driver_output& e,
+           const std::vector<mistake_model>& mistakes, const std::vector<std::filesystem::path>& mistake_outs,
+           const std::filesystem::path& image_dir) {
+  const std::vector<screen_triangle> geometry = geometry_of(test.input, e);
+  const bool coverage = test.metric.kind == "coverage";
+  const coverage_map map = coverage ? classify_for(test, geometry, *e.image) : coverage_map{};
+  const metric_outcome outcome = compare(test, y, e, &map, true, true);
+  if (outcome.pixels && outcome.pixels->grader_disagreements > std::max(20, map.width * map.height / 200)) {
+    ev.fraction = 0;
+    ev.message = fmt::format(
+        "The grader could not score this test: at {} pixels the reference's image and the geometry of the test "
+        "disagree. This is a fault of the grader, not of your code; please tell your instructor.",
+        outcome.pixels->grader_disagreements);
+    return;
+  }
+  ev.fraction = credit(outcome.errors, test.metric);
+  std::string message = outcome_lines(test, outcome, ev.fraction, y, e);
+  if (ev.fraction < 1) {
+    if (const mistake_model* named = closest_mistake(test, y, e, map, mistakes, mistake_outs, message)) {
+      ev.mistake = named->id;
+      message += "Mistake (" + named->id + "): " + named->description + "\n";
+    }
+  }
+  if (ev.fraction < 1 && outcome.pixels && y.image)
+    message += pictures(ev, test, *y.image, *e.image, *outcome.pixels, geometry, image_dir);
+  ev.message = message;
+}
+
+// evaluate without its guard: reads both outputs and scores them, or says why they cannot be.
+void read_and_score(evaluation& ev, const test_spec& test, const std::filesystem::path& student_out,
+                    const std::filesystem::path& expected_out, const std::vector<mistake_model>& mistakes,
+                    const std::vector<std::filesystem::path>& mistake_outs, const std::filesystem::path& image_dir) {
+  if (is_build_test(test)) {
+    ev.message = "This test is scored from the build (evaluate_build), not from a driver's outputs.";
+    return;
+  }
+  const read_result expected = read_output(expected_out, test, output_files::raw_or_gzip);
+  if (!expected.output || expected.output->threw) {
+    ev.message = "The grader could not use the reference's outputs for this test (" +
+                 (expected.output ? "the reference threw: " + *expected.output->threw : expected.error) +
+                 "). This is a fault of the grader, not of your code; please tell your instructor.";
+    return;
+  }
+  const read_result yours = read_output(student_out, test, output_files::raw);
+  if (!yours.output) {
+    ev.message = "Your program's output cannot be used: " + yours.error + ".";
+    return;
+  }
+  if (yours.output->threw) {
+    ev.message = "Your code threw an exception: " + *yours.output->threw + hint_for_exception(*yours.output->threw);
+    return;
+  }
+  score(ev, test, *yours.output, *expected.output, mistakes, mistake_outs, image_dir);
+}
+
 }  // namespace
 
 evaluation evaluate_build(const test_spec& test, bool build_ok, const std::string& build_log,
@@ -122,107 +262,7 @@ evaluation evaluate(const test_spec& test, const std::filesystem::path& student_
                     const std::vector<std::filesystem::path>& mistake_outs, const std::filesystem::path& image_dir) {
   evaluation ev;
   try {
-    if (is_build_test(test)) {
-      ev.message = "This test is scored from the build (evaluate_build), not from a driver's outputs.";
-      return ev;
-    }
-    const read_result expected = read_output(expected_out, test, output_files::raw_or_gzip);
-    if (!expected.output || expected.output->threw) {
-      ev.message = "The grader could not use the reference's outputs for this test (" +
-                   (expected.output ? "the reference threw: " + *expected.output->threw : expected.error) +
-                   "). This is a fault of the grader, not of your code; please tell your instructor.";
-      return ev;
-    }
-    const read_result yours = read_output(student_out, test, output_files::raw);
-    if (!yours.output) {
-      ev.message = "Your program's output cannot be used: " + yours.error + ".";
-      return ev;
-    }
-    if (yours.output->threw) {
-      ev.message = "Your code threw an exception: " + *yours.output->threw + hint_for_exception(*yours.output->threw);
-      return ev;
-    }
-    const driver_output& e = *expected.output;
-    const driver_output& y = *yours.output;
-    const std::vector<screen_triangle> geometry = geometry_of(test.input, e);
-    const bool coverage = test.metric.kind == "coverage";
-    const coverage_map map = coverage ? classify_for(test, geometry, *e.image) : coverage_map{};
-    const metric_outcome outcome = compare(test, y, e, &map, true, true);
-    if (outcome.pixels && outcome.pixels->grader_disagreements > std::max(20, map.width * map.height / 200)) {
-      ev.fraction = 0;
-      ev.message = fmt::format(
-          "The grader could not score this test: at {} pixels the reference's image and the geometry of the test "
-          "disagree. This is a fault of the grader, not of your code; please tell your instructor.",
-          outcome.pixels->grader_disagreements);
-      return ev;
-    }
-    ev.fraction = credit(outcome.errors, test.metric);
-    std::string message = outcome.summary + ".\n" + credit_line(test, ev.fraction) + "\n";
-    if (y.image && y.image->non_finite)
-      message += fmt::format(
-          "  {} pixels have a NaN or infinite colour (the first at ({}, {})): they count as wrong; "
-          "look for a division by zero.\n",
-          y.image->non_finite, y.image->first_non_finite_x, y.image->first_non_finite_y);
-    if (ev.fraction < 1) {
-      message += outcome.details;
-      if (y.image && all_black(*y.image) && !all_black(*e.image)) message += nothing_drawn_hint(test) + "\n";
-    } else if (outcome.details.find("note:") != std::string::npos) {
-      message += outcome.details;
-    }
-
-    if (ev.fraction < 1) {
-      double best = 0;
-      const mistake_model* named = nullptr;
-      for (size_t i = 0; i < mistakes.size(); ++i) {
-        std::optional<driver_output> model;
-        bool from_reference = false;
-        if (mistakes[i].input.is_null()) {
-          model = output_model(mistakes[i], test, e);
-        } else if (i < mistake_outs.size() && !mistake_outs[i].empty()) {
-          read_result r = read_output(mistake_outs[i], test, output_files::raw_or_gzip);
-          if (r.output && !r.output->threw) model = std::move(r.output);
-          // A shipped file that cannot be read (a corrupt .gz) would silently name no mistake.
-          if (!r.output)
-            message +=
-                "note: the grader cannot read its outputs for the mistake " + mistakes[i].id + ": " + r.error + "\n";
-          from_reference = true;
-        }
-        if (!model || empty_output(*model)) continue;
-        // A model that the test cannot tell from the right answer names nothing.
-        if (credit(compare(test, *model, e, &map, false, false).errors, test.metric) >= 1) continue;
-        const coverage_map model_map = coverage && from_reference
-                                           ? classify_for(test, geometry_of(mistakes[i].input, *model), *model->image)
-                                           : coverage_map{};
-        const double errors =
-            compare(test, y, *model, from_reference ? &model_map : &map, from_reference, false).errors;
-        if (errors <= test.metric.full_credit_at && (!named || errors < best)) {
-          named = &mistakes[i];
-          best = errors;
-        }
-      }
-      if (named) {
-        ev.mistake = named->id;
-        message += "Mistake (" + named->id + "): " + named->description + "\n";
-      }
-    }
-
-    if (ev.fraction < 1 && outcome.pixels && y.image) {
-      std::vector<Eigen::Vector3d> palette;
-      for (const screen_triangle& t : geometry) palette.push_back(t.color);
-      if (palette.empty()) palette.push_back(Eigen::Vector3d(255, 255, 255));
-      if (ascii_sized(e.image->width, e.image->height)) {
-        message += ascii_triple(*y.image, *e.image, *outcome.pixels, palette);
-      } else if (!image_dir.empty()) {
-        std::string error;
-        if (auto triple = write_png_triple(image_dir, test.id, *y.image, *e.image, *outcome.pixels, error)) {
-          ev.images.push_back(*triple);
-          message += std::string("Pictures: yours, expected, difference (") + legend_png + ").\n";
-        } else {
-          message += "(the pictures could not be written: " + error + ")\n";
-        }
-      }
-    }
-    ev.message = message;
+    read_and_score(ev, test, student_out, expected_out, mistakes, mistake_outs, image_dir);
   } catch (const std::exception& ex) {
     ev.fraction = 0;
     ev.mistake.reset();
