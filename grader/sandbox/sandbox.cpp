@@ -201,6 +201,91 @@ sandbox_mode probe() {
   return sandbox_mode::rlimits;
 }
 
+// One group for all the run's processes: their memory and number together (cgroup.h), where
+// there are cgroups and such limits.
+bool wants_group(const process_limits& l) {
+  return run_cgroup::available() != cgroup_kind::none && (l.memory > 0 || l.processes > 0);
+}
+
+std::unique_ptr<run_cgroup> make_group(const process_limits& l) {
+  // Beside the command's processes: bubblewrap's two, and a batch's runner.
+  return std::make_unique<run_cgroup>(cgroup_limits{l.memory, l.processes > 0 ? l.processes + 4 : 0});
+}
+
+// The folder the command gets as its fd 3.
+int open_fd_folder(const fs::path& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot open " + folder.string());
+  return fd;
+}
+
+// bubblewrap's command line before the command's, the process limit counted inside its user
+// namespace, and local sockets only. Returns the user to run as (-1: the grader's own).
+int prepare_bubblewrap(process_spec& spec, const sandbox_request& request, const std::vector<sandbox_mount>& mounts) {
+  spec.argv = bubblewrap_prefix(mounts, request.cwd, request.env);
+  if (request.limits.processes > 0 && ::access(prlimit_path, X_OK) == 0) {
+    // Inside bubblewrap's user namespace the count is of that namespace's processes only.
+    const std::string n = std::to_string(request.limits.processes);
+    spec.argv.insert(spec.argv.end(), {prlimit_path, "--nproc=" + n + ":" + n, "--"});
+    spec.limits.processes = 0;
+  }
+  spec.sockets = process_spec::network::unix_and_netlink;
+  return running_as_root() ? nobody : -1;
+}
+
+// What the command may reach: the system's programs and libraries, its own folders, and the few
+// files of /dev and /etc that programs open.
+std::unique_ptr<landlock_ruleset> landlock_rules_for(const sandbox_request& request, const fs::path& private_tmp) {
+  std::vector<landlock_rule> rules = {{"/usr"},         {"/etc/ld.so.cache"}, {"/etc/alternatives"},
+                                      {"/proc"},        {"/dev/null", true},  {"/dev/zero"},
+                                      {"/dev/urandom"}, {"/dev/random"},      {private_tmp.string(), true}};
+  for (const char* top : {"/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"}) {
+    std::error_code error;
+    if (fs::is_directory(fs::symlink_status(top, error))) rules.push_back({top});  // not a link into /usr
+  }
+  for (const sandbox_mount& m : request.mounts) rules.push_back({m.host.string(), m.writable});
+  return std::make_unique<landlock_ruleset>(rules);
+}
+
+// The rlimits mode: a private temporary folder (made here, into private_tmp) as home and working
+// folder, an environment of its own and no sockets. Returns the user to run as (-1: the
+// grader's own).
+int prepare_rlimits(process_spec& spec, const sandbox_request& request, fs::path& private_tmp) {
+  char pattern[] = "/tmp/grader-sandbox-XXXXXX";
+  if (!::mkdtemp(pattern)) throw std::runtime_error("cannot create a private temporary folder in /tmp");
+  private_tmp = pattern;
+  spec.sockets = process_spec::network::none;
+  int run_uid = -1;
+  if (running_as_root()) {
+    run_uid = throwaway_uid();
+    chown_tree(private_tmp, run_uid);
+  } else if (spec.limits.processes > 0) {
+    spec.limits.processes += processes_of_current_user();  // the limit counts every process of the user
+  }
+  spec.env = {"PATH=/usr/bin:/bin", "HOME=" + private_tmp.string(), "TMPDIR=" + private_tmp.string(), "LC_ALL=C"};
+  spec.env.insert(spec.env.end(), request.env.begin(), request.env.end());
+  spec.cwd = private_tmp.string();
+  for (const sandbox_mount& m : request.mounts) {
+    if (!request.cwd.empty() && m.inside == request.cwd) spec.cwd = m.host.string();
+  }
+  return run_uid;
+}
+
+// The run's user gets its writable folders (before the run) and gives them back (after).
+void hand_over(const sandbox_request& request, int run_uid) {
+  for (const sandbox_mount& m : request.mounts) {
+    if (m.writable && m.tmpfs_bytes == 0) chown_tree(m.host, run_uid);
+  }
+  if (!request.fd_folder.empty()) chown_tree(request.fd_folder, run_uid);
+}
+
+void take_back(const sandbox_request& request) {
+  for (const sandbox_mount& m : request.mounts) {
+    if (m.writable) hand_back(m.host);
+  }
+  if (!request.fd_folder.empty()) hand_back(request.fd_folder);
+}
+
 }  // namespace
 
 std::string sandbox_outcome::sentence() const {
@@ -263,14 +348,11 @@ std::string sandbox::visible(const sandbox_mount& mount) const {
 sandbox_outcome sandbox::run(const sandbox_request& request) const {
   process_spec spec;
   spec.limits = request.limits;
-  // One group for all the run's processes: their memory and number together (cgroup.h).
   std::unique_ptr<run_cgroup> group;
   std::vector<sandbox_mount> mounts = request.mounts;
-  if (run_cgroup::available() != cgroup_kind::none && (request.limits.memory > 0 || request.limits.processes > 0)) {
+  if (wants_group(request.limits)) {
     try {
-      // Beside the command's processes: bubblewrap's two, and a batch's runner.
-      group = std::make_unique<run_cgroup>(
-          cgroup_limits{request.limits.memory, request.limits.processes > 0 ? request.limits.processes + 4 : 0});
+      group = make_group(request.limits);
     } catch (const std::exception& e) {
       sandbox_outcome o;  // not_started: a grader error, never the student's
       o.detail = e.what();
@@ -280,64 +362,23 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
     if (!request.memory_events_inside.empty()) mounts.push_back({group->memory_events(), request.memory_events_inside});
   }
   int fd_folder = -1;
-  if (!request.fd_folder.empty()) {
-    fd_folder = ::open(request.fd_folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (fd_folder < 0) throw std::runtime_error("cannot open " + request.fd_folder.string());
-    spec.pass_fd = fd_folder;
-  }
+  if (!request.fd_folder.empty()) spec.pass_fd = fd_folder = open_fd_folder(request.fd_folder);
   int run_uid = -1;
   fs::path private_tmp;
   std::unique_ptr<landlock_ruleset> ruleset;
   if (mode_ == sandbox_mode::bubblewrap) {
-    spec.argv = bubblewrap_prefix(mounts, request.cwd, request.env);
-    if (request.limits.processes > 0 && ::access(prlimit_path, X_OK) == 0) {
-      // Inside bubblewrap's user namespace the count is of that namespace's processes only.
-      const std::string n = std::to_string(request.limits.processes);
-      spec.argv.insert(spec.argv.end(), {prlimit_path, "--nproc=" + n + ":" + n, "--"});
-      spec.limits.processes = 0;
-    }
-    spec.sockets = process_spec::network::unix_and_netlink;
-    if (running_as_root()) run_uid = nobody;
+    run_uid = prepare_bubblewrap(spec, request, mounts);
   } else {
-    char pattern[] = "/tmp/grader-sandbox-XXXXXX";
-    if (!::mkdtemp(pattern)) throw std::runtime_error("cannot create a private temporary folder in /tmp");
-    private_tmp = pattern;
-    spec.sockets = process_spec::network::none;
-    if (running_as_root()) {
-      run_uid = throwaway_uid();
-      chown_tree(private_tmp, run_uid);
-    } else if (spec.limits.processes > 0) {
-      spec.limits.processes += processes_of_current_user();  // the limit counts every process of the user
-    }
-    spec.env = {"PATH=/usr/bin:/bin", "HOME=" + private_tmp.string(), "TMPDIR=" + private_tmp.string(), "LC_ALL=C"};
-    spec.env.insert(spec.env.end(), request.env.begin(), request.env.end());
-    spec.cwd = private_tmp.string();
-    for (const sandbox_mount& m : request.mounts) {
-      if (!request.cwd.empty() && m.inside == request.cwd) spec.cwd = m.host.string();
-    }
+    run_uid = prepare_rlimits(spec, request, private_tmp);
     if (landlock_) {
-      // What the command may reach: the system's programs and libraries, its own folders, and
-      // the few files of /dev and /etc that programs open.
-      std::vector<landlock_rule> rules = {
-          {"/usr"},      {"/etc/ld.so.cache"}, {"/etc/alternatives"}, {"/proc"}, {"/dev/null", true},
-          {"/dev/zero"}, {"/dev/urandom"},     {"/dev/random"}, {private_tmp.string(), true}};
-      for (const char* top : {"/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"}) {
-        std::error_code error;
-        if (fs::is_directory(fs::symlink_status(top, error))) rules.push_back({top});  // not a link into /usr
-      }
-      for (const sandbox_mount& m : request.mounts) rules.push_back({m.host.string(), m.writable});
-      ruleset = std::make_unique<landlock_ruleset>(rules);
+      ruleset = landlock_rules_for(request, private_tmp);
       spec.landlock = ruleset.get();
     }
   }
   if (run_uid >= 0) {
     spec.uid = spec.gid = run_uid;
-    for (const sandbox_mount& m : request.mounts) {
-      if (m.writable && m.tmpfs_bytes == 0) chown_tree(m.host, run_uid);
-    }
-    if (!request.fd_folder.empty()) chown_tree(request.fd_folder, run_uid);
+    hand_over(request, run_uid);
   }
-
   spec.argv.insert(spec.argv.end(), request.argv.begin(), request.argv.end());
 
   process_result r = run_process(spec);
@@ -350,12 +391,7 @@ sandbox_outcome sandbox::run(const sandbox_request& request) const {
     std::error_code ignored;
     fs::remove_all(private_tmp, ignored);
   }
-  if (run_uid >= 0) {  // its processes are gone (bubblewrap's pid namespace, or kill_all_of)
-    for (const sandbox_mount& m : request.mounts) {
-      if (m.writable) hand_back(m.host);
-    }
-    if (!request.fd_folder.empty()) hand_back(request.fd_folder);
-  }
+  if (run_uid >= 0) take_back(request);  // its processes are gone (bubblewrap's pid namespace, or kill_all_of)
 
   if (fd_folder >= 0) ::close(fd_folder);
   sandbox_outcome o = outcome_of(r, request.limits, mode_ == sandbox_mode::bubblewrap);
