@@ -65,104 +65,138 @@ std::string show_values(const std::vector<double>& v, size_t limit = 12) {
   return out + ")";
 }
 
+struct tolerance {
+  double abs = 0, rel = 0;
+  bool homogeneous_scale = false;  // any positive multiple of the expected values is right
+};
+
+// One call compared: the numbers (flattened), which of them are wrong, how many errors they
+// count, and what is wrong in words.
+struct call_comparison {
+  std::vector<double> ev, yv;
+  std::vector<bool> bad;
+  double errors = 0;
+  std::string problem;
+};
+
+// The positive multiple of the expected values that is closest to yours (least squares), or 1.
+double best_scale(const std::vector<double>& ev, const std::vector<double>& yv) {
+  double ee = 0, ye = 0;
+  for (size_t k = 0; k < ev.size(); ++k) {
+    ee += ev[k] * ev[k];
+    ye += yv[k] * ev[k];
+  }
+  return ee > 0 && std::isfinite(ye) && ye / ee > 0 ? ye / ee : 1;
+}
+
+// Two results of the same shape, value by value.
+void compare_values(call_comparison& c, const tolerance& tol, bool matrix) {
+  const double s = tol.homogeneous_scale ? best_scale(c.ev, c.yv) : 1;
+  c.bad.assign(c.ev.size(), false);
+  for (size_t k = 0; k < c.ev.size(); ++k) {
+    const double target = s * c.ev[k];
+    if (!std::isfinite(c.yv[k]) || std::abs(c.yv[k] - target) > s * tol.abs + tol.rel * std::abs(target)) {
+      c.bad[k] = true;
+      ++c.errors;
+    }
+  }
+  if (c.errors > 0)
+    c.problem =
+        fmt::format("{} of {} {} differ{}", c.errors, c.ev.size(), matrix ? "entries" : "values",
+                    tol.homogeneous_scale ? " (any positive multiple of the expected matrix is accepted)" : "");
+  for (size_t k = 0; k < c.yv.size(); ++k)
+    if (!std::isfinite(c.yv[k])) {
+      c.problem += "; your result has a NaN or infinite entry (null in output.json)";
+      break;
+    }
+}
+
+call_comparison compare_call(const call_result& e, const call_result& y, const tolerance& tol, bool matrix) {
+  call_comparison c;
+  std::string es, ys;
+  if (!e.threw) flatten(e.value, c.ev, es);
+  if (e.threw && y.threw) return c;
+  if (e.threw) {
+    c.errors = 1;
+    c.problem = "it returned a value; the reference throws here (" + e.message + ")";
+  } else if (y.threw) {
+    c.errors = double(std::max<size_t>(1, c.ev.size()));
+    c.problem = "your code threw an exception: " + y.message;
+  } else {
+    flatten(y.value, c.yv, ys);
+    if (ys != es || c.yv.size() != c.ev.size()) {
+      c.errors = double(std::max<size_t>(1, c.ev.size()));
+      c.problem = fmt::format("the result has the wrong shape: {} numbers, expected {}", c.yv.size(), c.ev.size());
+    } else {
+      compare_values(c, tol, matrix);
+    }
+  }
+  return c;
+}
+
+// Many values (an image, box_filter_3x3(image, width, height)): the first few wrong ones, each
+// by its pixel (x = column, y = row) where the width is known.
+std::string show_wrong_values(const test_spec& test, size_t i, const call_comparison& c) {
+  const json& args = call_args(test.input, i);
+  const long width = test.input.value("function", "") == "box_filter_3x3" && args.size() == 3 &&
+                             args[1].is_number_integer() && args[1].get<long>() > 0
+                         ? args[1].get<long>()
+                         : 0;
+  std::string details;
+  size_t listed = 0;
+  for (size_t k = 0; k < c.ev.size() && listed < 6; ++k)
+    if (c.bad[k]) {
+      const std::string where =
+          width ? fmt::format("pixel ({}, {})", long(k) % width, long(k) / width) : fmt::format("value {}", k);
+      details += fmt::format("    {}: yours {}, expected {}\n", where, number(c.yv[k]), number(c.ev[k]));
+      ++listed;
+    }
+  if (out_of(c.bad) > listed) details += fmt::format("    ... {} more\n", out_of(c.bad) - listed);
+  return details;
+}
+
+// The lines of details of one wrong call: the call, the problem, and the numbers.
+std::string show_wrong_call(const test_spec& test, size_t i, const call_result& e, const call_result& y,
+                            const call_comparison& c) {
+  std::string details = "  " + show_call(test.input, i) + ": " + c.problem + "\n";
+  if (!e.threw && !y.threw && !c.yv.empty() && c.yv.size() == c.ev.size()) {
+    if (is_matrix(e.value) && e.value.size() <= 12) {  // a matrix, or a list of points
+      details += show_matrices(y.value, e.value, c.bad);
+    } else if (c.ev.size() <= 12) {
+      details += "    yours:    " + show_values(c.yv) + "\n    expected: " + show_values(c.ev) + "\n";
+    } else {
+      details += show_wrong_values(test, i, c);
+    }
+  } else if (!e.threw && !c.ev.empty() && c.ev.size() <= 16) {
+    details += "    expected: " + show_values(c.ev, 16) + "\n";
+  }
+  return details;
+}
+
 }  // namespace
 
 metric_outcome compare_numbers(const test_spec& test, const std::vector<call_result>& yours,
                                const std::vector<call_result>& expected) {
-  const double abs_tol = param(test.metric, "abs_tolerance", 1e-5);
-  const double rel_tol = param(test.metric, "rel_tolerance", 1e-4);
-  const bool scale_ok = test.metric.params.value("homogeneous_scale", false);
+  const tolerance tol{param(test.metric, "abs_tolerance", 1e-5), param(test.metric, "rel_tolerance", 1e-4),
+                      test.metric.params.value("homogeneous_scale", false)};
   const bool matrix = test.metric.kind == "matrix";
   metric_outcome out;
-  size_t entries = 0, wrong_calls = 0, shown = 0;
+  size_t wrong_calls = 0, shown = 0;
   std::string details;
   for (size_t i = 0; i < expected.size(); ++i) {
-    const call_result& e = expected[i];
-    const call_result& y = yours[i];
-    std::vector<double> ev, yv;
-    std::string es, ys;
-    if (!e.threw) flatten(e.value, ev, es);
-    entries += std::max<size_t>(1, ev.size());
-    std::string problem;
-    std::vector<bool> bad;
-    double errors = 0;
-    if (e.threw && y.threw) continue;
-    if (e.threw) {
-      errors = 1;
-      problem = "it returned a value; the reference throws here (" + e.message + ")";
-    } else if (y.threw) {
-      errors = double(std::max<size_t>(1, ev.size()));
-      problem = "your code threw an exception: " + y.message;
-    } else {
-      flatten(y.value, yv, ys);
-      if (ys != es || yv.size() != ev.size()) {
-        errors = double(std::max<size_t>(1, ev.size()));
-        problem = fmt::format("the result has the wrong shape: {} numbers, expected {}", yv.size(), ev.size());
-      } else {
-        double s = 1;
-        if (scale_ok) {
-          double ee = 0, ye = 0;
-          for (size_t k = 0; k < ev.size(); ++k) {
-            ee += ev[k] * ev[k];
-            ye += yv[k] * ev[k];
-          }
-          if (ee > 0 && std::isfinite(ye) && ye / ee > 0) s = ye / ee;
-        }
-        bad.assign(ev.size(), false);
-        for (size_t k = 0; k < ev.size(); ++k) {
-          const double target = s * ev[k];
-          if (!std::isfinite(yv[k]) || std::abs(yv[k] - target) > s * abs_tol + rel_tol * std::abs(target)) {
-            bad[k] = true;
-            ++errors;
-          }
-        }
-        if (errors > 0)
-          problem = fmt::format("{} of {} {} differ{}", errors, ev.size(), matrix ? "entries" : "values",
-                                scale_ok ? " (any positive multiple of the expected matrix is accepted)" : "");
-        for (size_t k = 0; k < yv.size(); ++k)
-          if (!std::isfinite(yv[k])) {
-            problem += "; your result has a NaN or infinite entry (null in output.json)";
-            break;
-          }
-      }
-    }
-    if (errors == 0) continue;
-    out.errors += errors;
+    const call_comparison c = compare_call(expected[i], yours[i], tol, matrix);
+    if (c.errors == 0) continue;
+    out.errors += c.errors;
     ++wrong_calls;
     if (shown++ >= 4) continue;
-    details += "  " + show_call(test.input, i) + ": " + problem + "\n";
-    if (!e.threw && !y.threw && !yv.empty() && yv.size() == ev.size()) {
-      if (is_matrix(e.value) && e.value.size() <= 12) {  // a matrix, or a list of points
-        details += show_matrices(y.value, e.value, bad);
-      } else if (ev.size() <= 12) {
-        details += "    yours:    " + show_values(yv) + "\n    expected: " + show_values(ev) + "\n";
-      } else {
-        // An image (box_filter_3x3(image, width, height)): name the pixel (x = column, y = row).
-        const json& args = call_args(test.input, i);
-        const long width = test.input.value("function", "") == "box_filter_3x3" && args.size() == 3 &&
-                                   args[1].is_number_integer() && args[1].get<long>() > 0
-                               ? args[1].get<long>()
-                               : 0;
-        size_t listed = 0;
-        for (size_t k = 0; k < ev.size() && listed < 6; ++k)
-          if (bad[k]) {
-            const std::string where =
-                width ? fmt::format("pixel ({}, {})", long(k) % width, long(k) / width) : fmt::format("value {}", k);
-            details += fmt::format("    {}: yours {}, expected {}\n", where, number(yv[k]), number(ev[k]));
-            ++listed;
-          }
-        if (out_of(bad) > listed) details += fmt::format("    ... {} more\n", out_of(bad) - listed);
-      }
-    } else if (!e.threw && !ev.empty() && ev.size() <= 16) {
-      details += "    expected: " + show_values(ev, 16) + "\n";
-    }
+    details += show_wrong_call(test, i, expected[i], yours[i], c);
   }
   if (shown > 4) details += fmt::format("  ... and {} more calls that differ\n", shown - 4);
   out.summary =
       wrong_calls == 0
-          ? fmt::format("all {} calls match (tolerance {} + {} x |expected|)", expected.size(), abs_tol, rel_tol)
+          ? fmt::format("all {} calls match (tolerance {} + {} x |expected|)", expected.size(), tol.abs, tol.rel)
           : fmt::format("{} of {} calls differ: {} wrong {} (tolerance {} + {} x |expected|)", wrong_calls,
-                        expected.size(), out.errors, matrix ? "entries" : "values", abs_tol, rel_tol);
+                        expected.size(), out.errors, matrix ? "entries" : "values", tol.abs, tol.rel);
   out.details = details;
   return out;
 }
