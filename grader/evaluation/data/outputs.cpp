@@ -60,6 +60,102 @@ bool read_floats(const std::filesystem::path& file, size_t count, output_files f
   return true;
 }
 
+// output.json, parsed: a JSON object of at most kMaxJsonBytes.
+bool read_output_json(const std::filesystem::path& file, json& doc, std::string& error) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    error = "the program wrote no output.json (did it crash or exit before the end?)";
+    return false;
+  }
+  if (std::filesystem::file_size(file, ec) > kMaxJsonBytes) {
+    error = "output.json is larger than 64 MB";
+    return false;
+  }
+  std::ifstream in(file);
+  try {
+    doc = json::parse(in);
+  } catch (const json::exception& e) {
+    error = std::string("output.json is not valid JSON (") + e.what() + ")";
+    return false;
+  }
+  if (!doc.is_object()) {
+    error = "output.json is not a JSON object";
+    return false;
+  }
+  return true;
+}
+
+// A "call" test's output.json: one result per call, each a value or the message it threw.
+bool check_call_results(const json& doc, const json& input, std::string& error) {
+  const json* results = doc.contains("results") ? &doc["results"] : nullptr;
+  const size_t n = call_count(input);
+  if (!results || !results->is_array() || results->size() != n) {
+    error = "output.json does not hold the " + std::to_string(n) + " results of the test's calls";
+    return false;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const json& x = (*results)[i];
+    if (!x.is_object() || (x.contains("value") == x.contains("threw")) ||
+        (x.contains("threw") && !x["threw"].is_string())) {
+      error = "output.json: result " + std::to_string(i) + " is neither {\"value\": ...} nor {\"threw\": \"...\"}";
+      return false;
+    }
+  }
+  return true;
+}
+
+// Pixels whose colour is NaN or infinite are counted and set to -1000, so that they count as
+// wrong. (A NaN depth counts as a wrong depth where depths are compared.)
+void mark_non_finite(image_data& img) {
+  const size_t pixels = size_t(img.width) * size_t(img.height);
+  for (size_t p = 0; p < pixels; ++p) {
+    float* c = &img.color[p * 3];
+    if (std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2])) continue;
+    if (img.non_finite++ == 0) {
+      img.first_non_finite_x = int(p % img.width);
+      img.first_non_finite_y = int(img.height - 1 - long(p / img.width));
+    }
+    c[0] = c[1] = c[2] = -1000.0f;
+  }
+}
+
+// An image test's outputs beside output.json (already in out.doc): the message it threw, the
+// float buffers of the test's image size, and the screen triangles of a filled scene.
+bool read_image_output(const std::filesystem::path& dir, const test_spec& test, output_files files, driver_output& out,
+                       std::string& error) {
+  const int width = image_width(test), height = image_height(test);
+  if (out.doc.contains("threw")) {
+    if (!out.doc["threw"].is_string()) {
+      error = "output.json: \"threw\" is not a message";
+      return false;
+    }
+    out.threw = out.doc["threw"].get<std::string>().substr(0, 500);
+  }
+  if (!out.doc.contains("width") || !out.doc.contains("height") || out.doc["width"] != width ||
+      out.doc["height"] != height) {
+    error = "output.json does not give the image size " + std::to_string(width) + " x " + std::to_string(height);
+    return false;
+  }
+  image_data img;
+  img.width = width;
+  img.height = height;
+  const size_t pixels = size_t(width) * size_t(height);
+  if (!read_floats(dir / "color.f32", pixels * 3, files, img.color, error)) return false;
+  if (!read_floats(dir / "depth.f32", pixels, files, img.depth, error)) return false;
+  if (test.input.value("count_writes", false) && !read_floats(dir / "writes.f32", pixels, files, img.writes, error))
+    return false;
+  mark_non_finite(img);
+  out.image = std::move(img);
+  if (out.doc.contains("screen_triangles")) {
+    std::string triangles_error;
+    if (!parse_triangles(out.doc["screen_triangles"], out.screen_triangles, triangles_error)) {
+      error = "output.json: screen_triangles: " + triangles_error;
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 size_t call_count(const json& input) {
@@ -70,93 +166,15 @@ size_t call_count(const json& input) {
 read_result read_output(const std::filesystem::path& dir, const test_spec& test, output_files files) {
   read_result r;
   try {
-    const std::filesystem::path file = dir / "output.json";
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec)) {
-      r.error = "the program wrote no output.json (did it crash or exit before the end?)";
-      return r;
-    }
-    if (std::filesystem::file_size(file, ec) > kMaxJsonBytes) {
-      r.error = "output.json is larger than 64 MB";
-      return r;
-    }
-    std::ifstream in(file);
     driver_output out;
-    try {
-      out.doc = json::parse(in);
-    } catch (const json::exception& e) {
-      r.error = std::string("output.json is not valid JSON (") + e.what() + ")";
-      return r;
-    }
-    if (!out.doc.is_object()) {
-      r.error = "output.json is not a JSON object";
-      return r;
-    }
+    if (!read_output_json(dir / "output.json", out.doc, r.error)) return r;
     const std::string kind = test.input.value("kind", "");
-    if (kind == "build") {
-      r.output = std::move(out);
-      return r;
-    }
-    if (kind == "call") {
-      const json* results = out.doc.contains("results") ? &out.doc["results"] : nullptr;
-      const size_t n = call_count(test.input);
-      if (!results || !results->is_array() || results->size() != n) {
-        r.error = "output.json does not hold the " + std::to_string(n) + " results of the test's calls";
-        return r;
-      }
-      for (size_t i = 0; i < n; ++i) {
-        const json& x = (*results)[i];
-        if (!x.is_object() || (x.contains("value") == x.contains("threw")) ||
-            (x.contains("threw") && !x["threw"].is_string())) {
-          r.error =
-              "output.json: result " + std::to_string(i) + " is neither {\"value\": ...} nor {\"threw\": \"...\"}";
-          return r;
-        }
-      }
-      r.output = std::move(out);
-      return r;
-    }
-    // An image.
-    const int width = image_width(test), height = image_height(test);
-    if (out.doc.contains("threw")) {
-      if (!out.doc["threw"].is_string()) {
-        r.error = "output.json: \"threw\" is not a message";
-        return r;
-      }
-      out.threw = out.doc["threw"].get<std::string>().substr(0, 500);
-    }
-    if (!out.doc.contains("width") || !out.doc.contains("height") || out.doc["width"] != width ||
-        out.doc["height"] != height) {
-      r.error = "output.json does not give the image size " + std::to_string(width) + " x " + std::to_string(height);
-      return r;
-    }
-    image_data img;
-    img.width = width;
-    img.height = height;
-    const size_t pixels = size_t(width) * size_t(height);
-    if (!read_floats(dir / "color.f32", pixels * 3, files, img.color, r.error)) return r;
-    if (!read_floats(dir / "depth.f32", pixels, files, img.depth, r.error)) return r;
-    if (test.input.value("count_writes", false) && !read_floats(dir / "writes.f32", pixels, files, img.writes, r.error))
-      return r;
-    for (size_t p = 0; p < pixels; ++p) {
-      float* c = &img.color[p * 3];
-      if (std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2])) continue;
-      if (img.non_finite++ == 0) {
-        img.first_non_finite_x = int(p % width);
-        img.first_non_finite_y = int(height - 1 - long(p / width));
-      }
-      c[0] = c[1] = c[2] = -1000.0f;
-    }
-    // A NaN depth counts as a wrong depth where depths are compared.
-    out.image = std::move(img);
-    if (out.doc.contains("screen_triangles")) {
-      std::string error;
-      if (!parse_triangles(out.doc["screen_triangles"], out.screen_triangles, error)) {
-        r.error = "output.json: screen_triangles: " + error;
-        return r;
-      }
-    }
-    r.output = std::move(out);
+    bool usable = true;  // a build test: output.json is all there is
+    if (kind == "call")
+      usable = check_call_results(out.doc, test.input, r.error);
+    else if (kind != "build")  // an image
+      usable = read_image_output(dir, test, files, out, r.error);
+    if (usable) r.output = std::move(out);
     return r;
   } catch (const std::exception& e) {
     r.error = std::string("the outputs cannot be read: ") + e.what();
