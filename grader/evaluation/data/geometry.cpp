@@ -90,27 +90,39 @@ std::vector<Eigen::Vector2d> sample_offsets(int samples) {
   return {{0.5, 0.5}};
 }
 
-coverage_map classify(const std::vector<screen_triangle>& triangles, int width, int height, int samples,
-                      double ambiguous_distance, double depth_tie) {
-  coverage_map m;
-  m.width = width;
-  m.height = height;
-  m.samples = samples;
-  const size_t pixels = size_t(width) * height;
-  const std::vector<Eigen::Vector2d> offsets = sample_offsets(samples);
-  const size_t n = pixels * offsets.size();
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> best(n, inf), second(n, inf);
-  std::vector<int> best_tri(n, -1);
-  std::vector<unsigned char> amb(n, 0);
+namespace {
 
-  for (size_t ti = 0; ti < triangles.size(); ++ti) {
-    const screen_triangle& t = triangles[ti];
-    // Signed distances to the three edge lines, positive inside (for a non-degenerate triangle):
-    // a sample more than the distance outside one line, or inside all three, is far from every
-    // edge, and only the others need the distances to the edge segments.
-    const double area = t.signed_area();
-    double nx[3], ny[3], c0[3];
+// Per sample, as the triangles are classified: the nearest depth and the second nearest, the
+// nearest triangle, and whether the sample is ambiguous.
+struct sample_depths {
+  std::vector<double> best, second;
+  std::vector<int> best_tri;
+  std::vector<unsigned char> amb;
+
+  explicit sample_depths(size_t n)
+      : best(n, std::numeric_limits<double>::infinity()),
+        second(n, std::numeric_limits<double>::infinity()),
+        best_tri(n, -1),
+        amb(n, 0) {}
+
+  void cover(size_t i, double d, int triangle) {
+    if (d < best[i]) {
+      second[i] = best[i];
+      best[i] = d;
+      best_tri[i] = triangle;
+    } else if (d < second[i]) {
+      second[i] = d;
+    }
+  }
+};
+
+// Signed distances to the three edge lines, positive inside (for a non-degenerate triangle): a
+// sample more than the distance outside one line, or inside all three, is far from every edge,
+// and only the others need the distances to the edge segments.
+struct edge_lines {
+  double nx[3], ny[3], c0[3];
+
+  edge_lines(const screen_triangle& t, double area) {
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d& a = t.v[k];
       const Eigen::Vector3d& b = t.v[(k + 1) % 3];
@@ -120,45 +132,58 @@ coverage_map classify(const std::vector<screen_triangle>& triangles, int width, 
       ny[k] = (b.x() - a.x()) * s;
       c0[k] = -(nx[k] * a.x() + ny[k] * a.y());
     }
-    const bool proper = area != 0 && std::isfinite(area);
-    const double pad = ambiguous_distance + 1;
-    const double min_x = std::min({t.v[0].x(), t.v[1].x(), t.v[2].x()}) - pad;
-    const double max_x = std::max({t.v[0].x(), t.v[1].x(), t.v[2].x()}) + pad;
-    const double min_y = std::min({t.v[0].y(), t.v[1].y(), t.v[2].y()}) - pad;
-    const double max_y = std::max({t.v[0].y(), t.v[1].y(), t.v[2].y()}) + pad;
-    const int x0 = int(std::clamp(std::floor(min_x), 0.0, double(width))),
-              x1 = int(std::clamp(std::ceil(max_x), 0.0, double(width)));
-    const int y0 = int(std::clamp(std::floor(min_y), 0.0, double(height))),
-              y1 = int(std::clamp(std::ceil(max_y), 0.0, double(height)));
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x)
-        for (size_t s = 0; s < offsets.size(); ++s) {
-          const double sx = x + offsets[s].x(), sy = y + offsets[s].y();
-          const size_t i = (size_t(y) * width + x) * offsets.size() + s;
-          if (!proper) {  // covers nothing; ambiguous near its segments
-            if (t.edge_distance(sx, sy) <= ambiguous_distance) amb[i] = 1;
-            continue;
-          }
-          const double d0 = nx[0] * sx + ny[0] * sy + c0[0], d1 = nx[1] * sx + ny[1] * sy + c0[1],
-                       d2 = nx[2] * sx + ny[2] * sy + c0[2];
-          if (d0 < -ambiguous_distance || d1 < -ambiguous_distance || d2 < -ambiguous_distance) continue;
-          const bool far_inside = d0 > ambiguous_distance && d1 > ambiguous_distance && d2 > ambiguous_distance;
-          if (!far_inside && t.edge_distance(sx, sy) <= ambiguous_distance) {
-            amb[i] = 1;
-            continue;
-          }
-          if (!(d0 > 0 && d1 > 0 && d2 > 0)) continue;
-          const double d = t.depth_at(sx, sy);
-          if (d < best[i]) {
-            second[i] = best[i];
-            best[i] = d;
-            best_tri[i] = int(ti);
-          } else if (d < second[i]) {
-            second[i] = d;
-          }
-        }
   }
+  double distance(int k, double x, double y) const { return nx[k] * x + ny[k] * y + c0[k]; }
+};
 
+struct pixel_box {
+  int x0, x1, y0, y1;  // [x0, x1) x [y0, y1)
+};
+
+// The pixels of the triangle's bounding box grown by pad, within the image.
+pixel_box padded_box(const screen_triangle& t, double pad, int width, int height) {
+  const double min_x = std::min({t.v[0].x(), t.v[1].x(), t.v[2].x()}) - pad;
+  const double max_x = std::max({t.v[0].x(), t.v[1].x(), t.v[2].x()}) + pad;
+  const double min_y = std::min({t.v[0].y(), t.v[1].y(), t.v[2].y()}) - pad;
+  const double max_y = std::max({t.v[0].y(), t.v[1].y(), t.v[2].y()}) + pad;
+  return {int(std::clamp(std::floor(min_x), 0.0, double(width))), int(std::clamp(std::ceil(max_x), 0.0, double(width))),
+          int(std::clamp(std::floor(min_y), 0.0, double(height))),
+          int(std::clamp(std::ceil(max_y), 0.0, double(height)))};
+}
+
+// One triangle's part: the samples near it that it covers (with their depth), or that are
+// ambiguous (near one of its edges).
+void classify_triangle(const screen_triangle& t, int ti, int width, int height,
+                       const std::vector<Eigen::Vector2d>& offsets, double ambiguous_distance, sample_depths& samples) {
+  const double area = t.signed_area();
+  const edge_lines lines(t, area);
+  const bool proper = area != 0 && std::isfinite(area);
+  const pixel_box box = padded_box(t, ambiguous_distance + 1, width, height);
+  for (int y = box.y0; y < box.y1; ++y)
+    for (int x = box.x0; x < box.x1; ++x)
+      for (size_t s = 0; s < offsets.size(); ++s) {
+        const double sx = x + offsets[s].x(), sy = y + offsets[s].y();
+        const size_t i = (size_t(y) * width + x) * offsets.size() + s;
+        if (!proper) {  // covers nothing; ambiguous near its segments
+          if (t.edge_distance(sx, sy) <= ambiguous_distance) samples.amb[i] = 1;
+          continue;
+        }
+        const double d0 = lines.distance(0, sx, sy), d1 = lines.distance(1, sx, sy), d2 = lines.distance(2, sx, sy);
+        if (d0 < -ambiguous_distance || d1 < -ambiguous_distance || d2 < -ambiguous_distance) continue;
+        const bool far_inside = d0 > ambiguous_distance && d1 > ambiguous_distance && d2 > ambiguous_distance;
+        if (!far_inside && t.edge_distance(sx, sy) <= ambiguous_distance) {
+          samples.amb[i] = 1;
+          continue;
+        }
+        if (!(d0 > 0 && d1 > 0 && d2 > 0)) continue;
+        samples.cover(i, t.depth_at(sx, sy), ti);
+      }
+}
+
+// The samples' classes gathered per pixel (a depth tie is ambiguous too).
+void fill_pixels(coverage_map& m, const std::vector<screen_triangle>& triangles, size_t samples_per_pixel,
+                 sample_depths& samples, double depth_tie) {
+  const size_t pixels = size_t(m.width) * m.height;
   m.ambiguous.assign(pixels, 0);
   m.covered.assign(pixels, 0);
   m.winner.assign(pixels, -1);
@@ -166,21 +191,36 @@ coverage_map classify(const std::vector<screen_triangle>& triangles, int width, 
   m.depth.assign(pixels, std::numeric_limits<float>::infinity());
   for (size_t p = 0; p < pixels; ++p) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (size_t s = 0; s < offsets.size(); ++s) {
-      const size_t i = p * offsets.size() + s;
-      if (best_tri[i] >= 0 && second[i] - best[i] <= depth_tie) amb[i] = 1;
-      if (amb[i]) m.ambiguous[p] = 1;
-      if (best_tri[i] >= 0) {
+    for (size_t s = 0; s < samples_per_pixel; ++s) {
+      const size_t i = p * samples_per_pixel + s;
+      if (samples.best_tri[i] >= 0 && samples.second[i] - samples.best[i] <= depth_tie) samples.amb[i] = 1;
+      if (samples.amb[i]) m.ambiguous[p] = 1;
+      if (samples.best_tri[i] >= 0) {
         ++m.covered[p];
-        sum += triangles[best_tri[i]].color;
+        sum += triangles[samples.best_tri[i]].color;
       }
     }
-    m.color[p] = (sum / double(offsets.size())).cast<float>();
-    if (offsets.size() == 1 && best_tri[p] >= 0) {
-      m.winner[p] = best_tri[p];
-      m.depth[p] = float(best[p]);
+    m.color[p] = (sum / double(samples_per_pixel)).cast<float>();
+    if (samples_per_pixel == 1 && samples.best_tri[p] >= 0) {
+      m.winner[p] = samples.best_tri[p];
+      m.depth[p] = float(samples.best[p]);
     }
   }
+}
+
+}  // namespace
+
+coverage_map classify(const std::vector<screen_triangle>& triangles, int width, int height, int samples,
+                      double ambiguous_distance, double depth_tie) {
+  coverage_map m;
+  m.width = width;
+  m.height = height;
+  m.samples = samples;
+  const std::vector<Eigen::Vector2d> offsets = sample_offsets(samples);
+  sample_depths depths(size_t(width) * height * offsets.size());
+  for (size_t ti = 0; ti < triangles.size(); ++ti)
+    classify_triangle(triangles[ti], int(ti), width, height, offsets, ambiguous_distance, depths);
+  fill_pixels(m, triangles, offsets.size(), depths, depth_tie);
   return m;
 }
 
