@@ -30,81 +30,108 @@ bool compile(GLuint shader, const char* source, std::string& why_not) {
   return ok;
 }
 
-}  // namespace
-
-std::unique_ptr<llvmpipe_renderer> llvmpipe_renderer::open(int width, int height, int margin, std::string& why_not) {
+// Mesa's surfaceless platform, software rendering forced; EGL_NO_DISPLAY with the reason when
+// there is none.
+EGLDisplay surfaceless_display(std::string& why_not) {
   setenv("LIBGL_ALWAYS_SOFTWARE", "1", 1);
   setenv("GALLIUM_DRIVER", "llvmpipe", 1);
   const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!client_extensions || !std::strstr(client_extensions, "EGL_MESA_platform_surfaceless")) {
     why_not = "EGL has no EGL_MESA_platform_surfaceless (Debian: libegl-mesa0)";
-    return nullptr;
+    return EGL_NO_DISPLAY;
   }
   auto get_platform_display =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!get_platform_display) {
     why_not = "EGL has no eglGetPlatformDisplayEXT";
-    return nullptr;
+    return EGL_NO_DISPLAY;
   }
   EGLDisplay display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   EGLint major = 0, minor = 0;
   if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) {
     why_not = "eglInitialize failed on the surfaceless platform (Debian: libegl-mesa0, libgl1-mesa-dri)";
-    return nullptr;
+    return EGL_NO_DISPLAY;
   }
-  std::unique_ptr<llvmpipe_renderer> r(new llvmpipe_renderer);
-  r->display = display;
-  r->width = width;
-  r->height = height;
-  r->margin = margin;
-  const int fb_width = width + 2 * margin, fb_height = height + 2 * margin;
+  return display;
+}
+
+// An OpenGL ES 2 context without a surface, made current; EGL_NO_CONTEXT with the reason when
+// there is none.
+EGLContext current_context(EGLDisplay display, std::string& why_not) {
   const EGLint context_attributes[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
   EGLContext context = EGL_NO_CONTEXT;
   if (eglBindAPI(EGL_OPENGL_ES_API))
     context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attributes);
   if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
     why_not = "no OpenGL ES 2 context without a surface (EGL_KHR_no_config_context, EGL_KHR_surfaceless_context)";
-    return nullptr;
+    return EGL_NO_CONTEXT;
   }
-  r->context = context;
+  return context;
+}
+
+// A framebuffer object of the given size, bound: an RGBA texture and a depth buffer.
+bool make_framebuffer(int fb_width, int fb_height, GLuint& texture, GLuint& framebuffer, GLuint& depth_buffer,
+                      std::string& why_not) {
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, fb_width, fb_height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glGenFramebuffers(1, &framebuffer);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  // 16-bit depth, the one depth format OpenGL ES 2 guarantees; enabled only by time_draw's depth test.
+  glGenRenderbuffers(1, &depth_buffer);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT16, fb_width, fb_height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    why_not = "the framebuffer object is incomplete";
+    return false;
+  }
+  return true;
+}
+
+// The shader program (position in, one colour out), linked and in use; false with the reason.
+bool use_program(GLuint& program, std::string& why_not) {
+  const GLuint vs = glCreateShader(GL_VERTEX_SHADER), fs = glCreateShader(GL_FRAGMENT_SHADER);
+  if (!compile(vs, vertex_shader, why_not) || !compile(fs, fragment_shader, why_not)) return false;
+  program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glBindAttribLocation(program, 0, "position");
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint linked = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &linked);
+  if (!linked) {
+    why_not = "the shader program did not link";
+    return false;
+  }
+  glUseProgram(program);
+  return true;
+}
+
+}  // namespace
+
+std::unique_ptr<llvmpipe_renderer> llvmpipe_renderer::open(int width, int height, int margin, std::string& why_not) {
+  EGLDisplay display = surfaceless_display(why_not);
+  if (display == EGL_NO_DISPLAY) return nullptr;
+  std::unique_ptr<llvmpipe_renderer> r(new llvmpipe_renderer);
+  r->display = display;
+  r->width = width;
+  r->height = height;
+  r->margin = margin;
+  const int fb_width = width + 2 * margin, fb_height = height + 2 * margin;
+  r->context = current_context(display, why_not);
+  if (r->context == EGL_NO_CONTEXT) return nullptr;
   const char* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   r->renderer = name ? name : "";
   if (r->renderer.find("llvmpipe") == std::string::npos) {
     why_not = "the renderer is '" + r->renderer + "', not llvmpipe";
     return nullptr;
   }
-
-  glGenTextures(1, &r->texture);
-  glBindTexture(GL_TEXTURE_2D, r->texture);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, fb_width, fb_height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-  glGenFramebuffers(1, &r->framebuffer);
-  glBindFramebuffer(GL_FRAMEBUFFER, r->framebuffer);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, r->texture, 0);
-  // 16-bit depth, the one depth format OpenGL ES 2 guarantees; enabled only by time_draw's depth test.
-  glGenRenderbuffers(1, &r->depth_buffer);
-  glBindRenderbuffer(GL_RENDERBUFFER, r->depth_buffer);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT16, fb_width, fb_height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r->depth_buffer);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    why_not = "the framebuffer object is incomplete";
-    return nullptr;
-  }
-  const GLuint vs = glCreateShader(GL_VERTEX_SHADER), fs = glCreateShader(GL_FRAGMENT_SHADER);
-  if (!compile(vs, vertex_shader, why_not) || !compile(fs, fragment_shader, why_not)) return nullptr;
-  r->program = glCreateProgram();
-  glAttachShader(r->program, vs);
-  glAttachShader(r->program, fs);
-  glBindAttribLocation(r->program, 0, "position");
-  glLinkProgram(r->program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint linked = 0;
-  glGetProgramiv(r->program, GL_LINK_STATUS, &linked);
-  if (!linked) {
-    why_not = "the shader program did not link";
-    return nullptr;
-  }
-  glUseProgram(r->program);
+  if (!make_framebuffer(fb_width, fb_height, r->texture, r->framebuffer, r->depth_buffer, why_not)) return nullptr;
+  if (!use_program(r->program, why_not)) return nullptr;
   r->colour_location = glGetUniformLocation(r->program, "colour");
   glGenBuffers(1, &r->vertex_buffer);
   glBindBuffer(GL_ARRAY_BUFFER, r->vertex_buffer);
