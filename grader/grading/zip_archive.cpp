@@ -39,10 +39,8 @@ std::string size_text(std::uint64_t bytes) {
   return std::to_string(bytes) + " bytes";
 }
 
-}  // namespace
-
-std::vector<zip_entry> read_zip_directory(const fs::path& zip, const zip_limits& limits) {
-  const std::string name = zip.filename().string();
+// The whole file, refused when it is larger than the limit before a byte of it is read.
+std::string read_zip_bytes(const fs::path& zip, const std::string& name, const zip_limits& limits) {
   std::error_code error;
   const std::uintmax_t file_bytes = fs::file_size(zip, error);  // before a byte of it is read
   if (error) throw submission_error("cannot read the zip file " + name + ": " + error.message());
@@ -54,19 +52,28 @@ std::vector<zip_entry> read_zip_directory(const fs::path& zip, const zip_limits&
   std::string bytes(file_bytes, '\0');
   in.read(bytes.data(), std::streamsize(file_bytes));
   bytes.resize(size_t(in.gcount()));  // a file that shrank meanwhile is read as it is now
-  // The end-of-central-directory record: 22 bytes plus a comment of up to 65535 bytes, at the end.
+  return bytes;
+}
+
+// The end-of-central-directory record: 22 bytes plus a comment of up to 65535 bytes, at the end.
+size_t find_end_record(const std::string& bytes, const std::string& name) {
   if (bytes.size() < 22) throw submission_error(name + " is not a zip file (too short to be one)");
-  size_t eocd = std::string::npos;
   const size_t lowest = bytes.size() > 22 + 65535 ? bytes.size() - 22 - 65535 : 0;
   for (size_t at = bytes.size() - 22 + 1; at-- > lowest;) {
-    if (u32(bytes, at) == 0x06054b50u) {
-      eocd = at;
-      break;
-    }
+    if (u32(bytes, at) == 0x06054b50u) return at;
   }
-  if (eocd == std::string::npos) {
-    throw submission_error(name + " is not a readable zip file (no central directory: truncated or corrupt)");
-  }
+  throw submission_error(name + " is not a readable zip file (no central directory: truncated or corrupt)");
+}
+
+struct central_directory {
+  std::uint32_t count = 0;  // entries
+  size_t offset = 0;
+};
+
+// The central directory the end record at eocd names, refused when it is zip64, spanned, outside
+// the file or of too many entries.
+central_directory directory_of(const std::string& bytes, size_t eocd, const std::string& name,
+                               const zip_limits& limits) {
   const std::uint32_t count = u16(bytes, eocd + 10);
   const std::uint32_t directory_size = u32(bytes, eocd + 12);
   const std::uint32_t directory_offset = u32(bytes, eocd + 16);
@@ -85,46 +92,63 @@ std::vector<zip_entry> read_zip_directory(const fs::path& zip, const zip_limits&
     throw submission_error(name + " holds " + std::to_string(count) + " entries; at most " +
                            std::to_string(limits.entries) + " are accepted");
   }
+  return {count, directory_offset};
+}
+
+// Central directory entry i (from 0) at `at`, refused when it is damaged, unsafe, a link,
+// encrypted or zip64; `at` moves on to the next entry.
+zip_entry read_entry(const std::string& bytes, size_t& at, size_t eocd, std::uint32_t i, const std::string& name) {
+  if (at + 46 > eocd || u32(bytes, at) != 0x02014b50u) {
+    throw submission_error(name + " is not a readable zip file (entry " + std::to_string(i + 1) + " is damaged)");
+  }
+  const std::uint32_t made_by_host = u16(bytes, at + 4) >> 8;
+  const std::uint32_t flags = u16(bytes, at + 8);
+  const std::uint32_t size = u32(bytes, at + 24);
+  const std::uint32_t name_length = u16(bytes, at + 28);
+  const std::uint32_t extra_length = u16(bytes, at + 30);
+  const std::uint32_t comment_length = u16(bytes, at + 32);
+  const std::uint32_t external = u32(bytes, at + 38);
+  if (at + 46 + name_length > eocd) {
+    throw submission_error(name + " is not a readable zip file (entry " + std::to_string(i + 1) + " is damaged)");
+  }
+  zip_entry entry;
+  entry.name = bytes.substr(at + 46, name_length);
+  entry.size = size;
+  entry.directory = !entry.name.empty() && (entry.name.back() == '/' || entry.name.back() == '\\');
+  const std::uint32_t unix_mode = external >> 16;
+  entry.symlink = made_by_host == 3 && (unix_mode & S_IFMT) == S_IFLNK;
+  entry.encrypted = flags & 1;
+  if (const std::string reason = unsafe_name_reason(entry.name); !reason.empty()) {
+    throw submission_error(name + ": the entry \"" + entry.name + "\" has " + reason + "; it was not extracted");
+  }
+  if (entry.symlink) {
+    throw submission_error(name + ": the entry \"" + entry.name + "\" is a symbolic link; send the file itself");
+  }
+  if (entry.encrypted) {
+    throw submission_error(name + ": the entry \"" + entry.name + "\" is encrypted; send a zip without a password");
+  }
+  if (size == 0xFFFFFFFFu) throw submission_error(name + ": the entry \"" + entry.name + "\" is a zip64 entry");
+  at += 46 + name_length + extra_length + comment_length;
+  return entry;
+}
+
+}  // namespace
+
+std::vector<zip_entry> read_zip_directory(const fs::path& zip, const zip_limits& limits) {
+  const std::string name = zip.filename().string();
+  const std::string bytes = read_zip_bytes(zip, name, limits);
+  const size_t eocd = find_end_record(bytes, name);
+  const central_directory directory = directory_of(bytes, eocd, name, limits);
   std::vector<zip_entry> entries;
   std::uint64_t total = 0;
-  size_t at = directory_offset;
-  for (std::uint32_t i = 0; i < count; ++i) {
-    if (at + 46 > eocd || u32(bytes, at) != 0x02014b50u) {
-      throw submission_error(name + " is not a readable zip file (entry " + std::to_string(i + 1) + " is damaged)");
-    }
-    const std::uint32_t made_by_host = u16(bytes, at + 4) >> 8;
-    const std::uint32_t flags = u16(bytes, at + 8);
-    const std::uint32_t size = u32(bytes, at + 24);
-    const std::uint32_t name_length = u16(bytes, at + 28);
-    const std::uint32_t extra_length = u16(bytes, at + 30);
-    const std::uint32_t comment_length = u16(bytes, at + 32);
-    const std::uint32_t external = u32(bytes, at + 38);
-    if (at + 46 + name_length > eocd) {
-      throw submission_error(name + " is not a readable zip file (entry " + std::to_string(i + 1) + " is damaged)");
-    }
-    zip_entry entry;
-    entry.name = bytes.substr(at + 46, name_length);
-    entry.size = size;
-    entry.directory = !entry.name.empty() && (entry.name.back() == '/' || entry.name.back() == '\\');
-    const std::uint32_t unix_mode = external >> 16;
-    entry.symlink = made_by_host == 3 && (unix_mode & S_IFMT) == S_IFLNK;
-    entry.encrypted = flags & 1;
-    if (const std::string reason = unsafe_name_reason(entry.name); !reason.empty()) {
-      throw submission_error(name + ": the entry \"" + entry.name + "\" has " + reason + "; it was not extracted");
-    }
-    if (entry.symlink) {
-      throw submission_error(name + ": the entry \"" + entry.name + "\" is a symbolic link; send the file itself");
-    }
-    if (entry.encrypted) {
-      throw submission_error(name + ": the entry \"" + entry.name + "\" is encrypted; send a zip without a password");
-    }
-    if (size == 0xFFFFFFFFu) throw submission_error(name + ": the entry \"" + entry.name + "\" is a zip64 entry");
-    total += size;
+  size_t at = directory.offset;
+  for (std::uint32_t i = 0; i < directory.count; ++i) {
+    zip_entry entry = read_entry(bytes, at, eocd, i, name);
+    total += entry.size;
     if (total > limits.total_bytes) {
       throw submission_error(name + " unpacks to more than " + size_text(limits.total_bytes));
     }
     entries.push_back(std::move(entry));
-    at += 46 + name_length + extra_length + comment_length;
   }
   return entries;
 }
