@@ -278,6 +278,81 @@ void check_scene_input(const checker& c, test_spec& t) {
   t.input["scene"] = std::move(inline_scene);
 }
 
+void check_call_input(const checker& c, const test_spec& t) {
+  const json& in = t.input;
+  c.only_keys(in, "input.", {"kind", "function", "args", "calls"});
+  const std::string name = c.string(c.require(in, "function", "input."), "input.function");
+  const function_info* f = find_function(t.assignment, name);
+  if (!f) {
+    std::string list;
+    for (const function_info& g : all_functions())
+      if (g.assignment == t.assignment) list += (list.empty() ? "" : ", ") + g.name;
+    c.fail("input.function", "\"" + name + "\" is not a function of " + t.assignment + "; expected one of " + list);
+  }
+  if (!has_task(t, f->task)) c.fail("tasks", name + " is task " + f->task + ", which is not in \"tasks\"");
+  if (in.contains("args") == in.contains("calls"))
+    c.fail("input.args",
+           "give either \"args\" (one call) or \"calls\" (a list of argument lists), not both or neither");
+  if (in.contains("args")) {
+    check_args(c, *f, in["args"], "input.args");
+  } else {
+    if (!in["calls"].is_array() || in["calls"].empty())
+      c.fail("input.calls", "expected a non-empty list of argument lists");
+    for (size_t i = 0; i < in["calls"].size(); ++i)
+      check_args(c, *f, in["calls"][i], "input.calls[" + std::to_string(i) + "]");
+  }
+}
+
+void check_screen_triangles_input(const checker& c, const test_spec& t) {
+  const json& in = t.input;
+  c.only_keys(in, "input.", {"kind", "width", "height", "samples", "triangles", "count_writes"});
+  if (in.contains("count_writes")) c.boolean(in["count_writes"], "input.count_writes");
+  c.integer(c.require(in, "width", "input."), "input.width", 1, 4096);
+  c.integer(c.require(in, "height", "input."), "input.height", 1, 4096);
+  const long samples = in.contains("samples") ? c.integer(in["samples"], "input.samples", 1, 4) : 1;
+  if (samples != 1 && samples != 4) c.fail("input.samples", "expected 1 or 4 (the 2 x 2 grid)");
+  check_samples_tasks(c, t, int(samples));
+  const json& tris = c.require(in, "triangles", "input.");
+  if (!tris.is_array() || tris.empty()) c.fail("input.triangles", "expected " + checker::expected_for("triangles"));
+  for (size_t i = 0; i < tris.size(); ++i) {
+    const std::string at = "input.triangles[" + std::to_string(i) + "]";
+    if (!tris[i].is_object()) c.fail(at, "expected {\"v\": ..., \"color\": ...}");
+    c.only_keys(tris[i], at + ".", {"v", "color"});
+    c.triangle(c.require(tris[i], "v", at + "."), at + ".v");
+    c.vector(c.require(tris[i], "color", at + "."), at + ".color", 3);
+    for (int k = 0; k < 3; ++k) c.number(tris[i]["color"][k], at + ".color[" + std::to_string(k) + "]", 0, 255);
+  }
+}
+
+// A3T1's input: screen-space triangles with per-vertex w and attributes; the driver's fragment
+// shader shows one interpolated attribute as the pixel's colour.
+void check_shaded_triangles_input(const checker& c, const test_spec& t) {
+  const json& in = t.input;
+  c.only_keys(in, "input.", {"kind", "width", "height", "shader", "triangles"});
+  if (!has_task(t, "A3T1")) c.fail("tasks", "shaded triangles are filled by A3T1, which is not in \"tasks\"");
+  c.integer(c.require(in, "width", "input."), "input.width", 1, 4096);
+  c.integer(c.require(in, "height", "input."), "input.height", 1, 4096);
+  const json& shader = c.require(in, "shader", "input.");
+  if (shader != "color" && shader != "tex_coords" && shader != "normal")
+    c.fail("input.shader", "expected \"color\", \"tex_coords\" or \"normal\"");
+  const json& tris = c.require(in, "triangles", "input.");
+  if (!tris.is_array() || tris.empty()) c.fail("input.triangles", "expected a non-empty list of triangles");
+  for (size_t i = 0; i < tris.size(); ++i) {
+    const std::string at = "input.triangles[" + std::to_string(i) + "]";
+    if (!tris[i].is_object()) c.fail(at, "expected {\"v\": ..., \"w\": ..., \"colors\": ...}");
+    c.only_keys(tris[i], at + ".", {"v", "w", "colors", "normals", "tex_coords"});
+    c.triangle(c.require(tris[i], "v", at + "."), at + ".v");
+    c.vector(c.require(tris[i], "w", at + "."), at + ".w", 3);
+    for (const char* key : {"colors", "normals", "tex_coords"}) {
+      const json& a = c.require(tris[i], key, at + ".");
+      const std::string field = at + "." + key;
+      if (!a.is_array() || a.size() != 3) c.fail(field, "expected one value per vertex (3)");
+      const size_t size = key == std::string("tex_coords") ? 2 : 3;
+      for (int k = 0; k < 3; ++k) c.vector(a[k], field + "[" + std::to_string(k) + "]", size);
+    }
+  }
+}
+
 void check_input(const checker& c, test_spec& t) {
   const json& in = t.input;
   if (!in.is_object()) c.fail("input", "expected an object with a \"kind\"");
@@ -286,76 +361,49 @@ void check_input(const checker& c, test_spec& t) {
   if (kind == "build") {
     c.only_keys(in, "input.", {"kind"});
   } else if (kind == "call") {
-    c.only_keys(in, "input.", {"kind", "function", "args", "calls"});
-    const std::string name = c.string(c.require(in, "function", "input."), "input.function");
-    const function_info* f = find_function(t.assignment, name);
-    if (!f) {
-      std::string list;
-      for (const function_info& g : all_functions())
-        if (g.assignment == t.assignment) list += (list.empty() ? "" : ", ") + g.name;
-      c.fail("input.function", "\"" + name + "\" is not a function of " + t.assignment + "; expected one of " + list);
-    }
-    if (!has_task(t, f->task)) c.fail("tasks", name + " is task " + f->task + ", which is not in \"tasks\"");
-    if (in.contains("args") == in.contains("calls"))
-      c.fail("input.args",
-             "give either \"args\" (one call) or \"calls\" (a list of argument lists), not both or neither");
-    if (in.contains("args")) {
-      check_args(c, *f, in["args"], "input.args");
-    } else {
-      if (!in["calls"].is_array() || in["calls"].empty())
-        c.fail("input.calls", "expected a non-empty list of argument lists");
-      for (size_t i = 0; i < in["calls"].size(); ++i)
-        check_args(c, *f, in["calls"][i], "input.calls[" + std::to_string(i) + "]");
-    }
+    check_call_input(c, t);
   } else if (kind == "screen_triangles") {
-    c.only_keys(in, "input.", {"kind", "width", "height", "samples", "triangles", "count_writes"});
-    if (in.contains("count_writes")) c.boolean(in["count_writes"], "input.count_writes");
-    c.integer(c.require(in, "width", "input."), "input.width", 1, 4096);
-    c.integer(c.require(in, "height", "input."), "input.height", 1, 4096);
-    const long samples = in.contains("samples") ? c.integer(in["samples"], "input.samples", 1, 4) : 1;
-    if (samples != 1 && samples != 4) c.fail("input.samples", "expected 1 or 4 (the 2 x 2 grid)");
-    check_samples_tasks(c, t, int(samples));
-    const json& tris = c.require(in, "triangles", "input.");
-    if (!tris.is_array() || tris.empty()) c.fail("input.triangles", "expected " + checker::expected_for("triangles"));
-    for (size_t i = 0; i < tris.size(); ++i) {
-      const std::string at = "input.triangles[" + std::to_string(i) + "]";
-      if (!tris[i].is_object()) c.fail(at, "expected {\"v\": ..., \"color\": ...}");
-      c.only_keys(tris[i], at + ".", {"v", "color"});
-      c.triangle(c.require(tris[i], "v", at + "."), at + ".v");
-      c.vector(c.require(tris[i], "color", at + "."), at + ".color", 3);
-      for (int k = 0; k < 3; ++k) c.number(tris[i]["color"][k], at + ".color[" + std::to_string(k) + "]", 0, 255);
-    }
+    check_screen_triangles_input(c, t);
   } else if (kind == "shaded_triangles") {
-    // A3T1's input: screen-space triangles with per-vertex w and attributes; the driver's
-    // fragment shader shows one interpolated attribute as the pixel's colour.
-    c.only_keys(in, "input.", {"kind", "width", "height", "shader", "triangles"});
-    if (!has_task(t, "A3T1")) c.fail("tasks", "shaded triangles are filled by A3T1, which is not in \"tasks\"");
-    c.integer(c.require(in, "width", "input."), "input.width", 1, 4096);
-    c.integer(c.require(in, "height", "input."), "input.height", 1, 4096);
-    const json& shader = c.require(in, "shader", "input.");
-    if (shader != "color" && shader != "tex_coords" && shader != "normal")
-      c.fail("input.shader", "expected \"color\", \"tex_coords\" or \"normal\"");
-    const json& tris = c.require(in, "triangles", "input.");
-    if (!tris.is_array() || tris.empty()) c.fail("input.triangles", "expected a non-empty list of triangles");
-    for (size_t i = 0; i < tris.size(); ++i) {
-      const std::string at = "input.triangles[" + std::to_string(i) + "]";
-      if (!tris[i].is_object()) c.fail(at, "expected {\"v\": ..., \"w\": ..., \"colors\": ...}");
-      c.only_keys(tris[i], at + ".", {"v", "w", "colors", "normals", "tex_coords"});
-      c.triangle(c.require(tris[i], "v", at + "."), at + ".v");
-      c.vector(c.require(tris[i], "w", at + "."), at + ".w", 3);
-      for (const char* key : {"colors", "normals", "tex_coords"}) {
-        const json& a = c.require(tris[i], key, at + ".");
-        const std::string field = at + "." + key;
-        if (!a.is_array() || a.size() != 3) c.fail(field, "expected one value per vertex (3)");
-        const size_t size = key == std::string("tex_coords") ? 2 : 3;
-        for (int k = 0; k < 3; ++k) c.vector(a[k], field + "[" + std::to_string(k) + "]", size);
-      }
-    }
+    check_shaded_triangles_input(c, t);
   } else if (kind == "scene") {
     check_scene_input(c, t);
   } else {
     c.fail("input.kind",
            "\"" + kind + "\" is unknown; expected call, screen_triangles, shaded_triangles, scene or build");
+  }
+}
+
+// The metric must fit the input.
+void check_metric_fits_input(const checker& c, const test_spec& t, const json& m) {
+  const metric_spec& spec = t.metric;
+  const std::string kind = t.input["kind"];
+  if ((spec.kind == "build") != (kind == "build"))
+    c.fail("metric.kind", "a build test has input kind \"build\" and metric kind \"build\", both or neither");
+  if (kind == "call") {
+    const function_info* f = find_function(t.assignment, t.input["function"]);
+    const bool matrix = f->result == result_kind::matrix3 || f->result == result_kind::matrix4;
+    if (spec.kind == "matrix" && !matrix) c.fail("metric.kind", f->name + " does not return a matrix");
+    if (spec.kind == "boolean" && f->result != result_kind::boolean)
+      c.fail("metric.kind", f->name + " does not return true or false");
+    if (spec.kind == "values" && (matrix || f->result == result_kind::boolean))
+      c.fail("metric.kind", std::string("use \"") + (matrix ? "matrix" : "boolean") + "\" for " + f->name);
+    if (spec.kind == "coverage" || spec.kind == "image")
+      c.fail("metric.kind", "\"" + spec.kind + "\" compares images; a call returns values");
+    if (spec.kind == "boolean" && m.contains("ambiguous_distance") && f->name != "insideTriangle" &&
+        f->name != "point_in_triangle")
+      c.fail("metric.ambiguous_distance", "only for a point-in-triangle function");
+  } else if (kind == "shaded_triangles") {
+    if (spec.kind != "image") c.fail("metric.kind", "shaded triangles are compared with \"image\"");
+  } else if (kind == "screen_triangles" || kind == "scene") {
+    if (spec.kind != "coverage" && spec.kind != "image")
+      c.fail("metric.kind", "an image is compared with \"coverage\" or \"image\"");
+    if (spec.kind == "coverage" && kind == "scene" && !t.scene->filled)
+      c.fail("metric.kind", "\"coverage\" needs filled triangles; compare a wireframe with \"image\"");
+    if (m.contains("shared_edge_tolerance") &&
+        (kind != "screen_triangles" || !t.input.value("count_writes", false) || samples_per_pixel(t) != 1))
+      c.fail("metric.shared_edge_tolerance",
+             "needs a one-sample \"screen_triangles\" input with \"count_writes\": true");
   }
 }
 
@@ -396,42 +444,12 @@ void check_metric(const checker& c, test_spec& t, const json& m) {
       c.number(it.value(), "metric." + k, 0);
     spec.params[k] = it.value();
   }
-
-  // The metric must fit the input.
-  const std::string kind = t.input["kind"];
-  if ((spec.kind == "build") != (kind == "build"))
-    c.fail("metric.kind", "a build test has input kind \"build\" and metric kind \"build\", both or neither");
-  if (kind == "call") {
-    const function_info* f = find_function(t.assignment, t.input["function"]);
-    const bool matrix = f->result == result_kind::matrix3 || f->result == result_kind::matrix4;
-    if (spec.kind == "matrix" && !matrix) c.fail("metric.kind", f->name + " does not return a matrix");
-    if (spec.kind == "boolean" && f->result != result_kind::boolean)
-      c.fail("metric.kind", f->name + " does not return true or false");
-    if (spec.kind == "values" && (matrix || f->result == result_kind::boolean))
-      c.fail("metric.kind", std::string("use \"") + (matrix ? "matrix" : "boolean") + "\" for " + f->name);
-    if (spec.kind == "coverage" || spec.kind == "image")
-      c.fail("metric.kind", "\"" + spec.kind + "\" compares images; a call returns values");
-    if (spec.kind == "boolean" && m.contains("ambiguous_distance") && f->name != "insideTriangle" &&
-        f->name != "point_in_triangle")
-      c.fail("metric.ambiguous_distance", "only for a point-in-triangle function");
-  } else if (kind == "shaded_triangles") {
-    if (spec.kind != "image") c.fail("metric.kind", "shaded triangles are compared with \"image\"");
-  } else if (kind == "screen_triangles" || kind == "scene") {
-    if (spec.kind != "coverage" && spec.kind != "image")
-      c.fail("metric.kind", "an image is compared with \"coverage\" or \"image\"");
-    if (spec.kind == "coverage" && kind == "scene" && !t.scene->filled)
-      c.fail("metric.kind", "\"coverage\" needs filled triangles; compare a wireframe with \"image\"");
-    if (m.contains("shared_edge_tolerance") &&
-        (kind != "screen_triangles" || !t.input.value("count_writes", false) || samples_per_pixel(t) != 1))
-      c.fail("metric.shared_edge_tolerance",
-             "needs a one-sample \"screen_triangles\" input with \"count_writes\": true");
-  }
+  check_metric_fits_input(c, t, m);
 }
 
-}  // namespace
 
-test_spec load_test(const std::filesystem::path& file, const std::string& assignment) {
-  const checker c(file);
+// The test file's JSON object, with no keys but the known ones.
+json read_test_file(const checker& c, const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) c.fail("", "cannot be read");
   json j;
@@ -444,61 +462,91 @@ test_spec load_test(const std::filesystem::path& file, const std::string& assign
   c.only_keys(
       j, "",
       {"id", "name", "tasks", "points", "visibility", "time_limit_s", "input", "metric", "rubric", "bonus", "comment"});
+  return j;
+}
 
+void check_id(const checker& c, const std::string& id) {
+  for (char ch : id)
+    if (!(std::islower(static_cast<unsigned char>(ch)) || std::isdigit(static_cast<unsigned char>(ch)) || ch == '-' ||
+          ch == '_' || ch == '.'))
+      c.fail("id",
+             "\"" + id + "\" has the character '" + std::string(1, ch) + "'; expected " + checker::expected_for("id"));
+}
+
+// "A1" for a1: the start of the assignment's task ids.
+std::string task_prefix(const std::string& assignment) {
+  std::string prefix = assignment;
+  std::transform(prefix.begin(), prefix.end(), prefix.begin(), [](unsigned char ch) { return std::toupper(ch); });
+  return prefix;
+}
+
+// Fails unless `task` is one of the assignment's (the known ones, or <prefix>T<digits> for an
+// assignment not known).
+void check_task(const checker& c, const std::string& assignment, const std::string& task, const std::string& field) {
+  const std::string prefix = task_prefix(assignment);
+  auto known = known_tasks().find(assignment);
+  bool ok;
+  if (known != known_tasks().end()) {
+    ok = std::find(known->second.begin(), known->second.end(), task) != known->second.end();
+  } else {
+    ok = task.size() > prefix.size() + 1 && task.rfind(prefix + "T", 0) == 0 &&
+         std::all_of(task.begin() + prefix.size() + 1, task.end(), [](unsigned char ch) { return std::isdigit(ch); });
+  }
+  if (ok) return;
+  std::string list;
+  if (known != known_tasks().end())
+    for (const std::string& k : known->second) list += (list.empty() ? "" : ", ") + k;
+  else
+    list = prefix + "T1, " + prefix + "T2, ...";
+  c.fail(field, "\"" + task + "\" is not a task of " + assignment + "; expected " + list);
+}
+
+void read_tasks(const checker& c, test_spec& t, const json& tasks) {
+  if (!tasks.is_array()) c.fail("tasks", "expected " + checker::expected_for("tasks"));
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    const std::string field = "tasks[" + std::to_string(i) + "]";
+    const std::string task = c.string(tasks[i], field);
+    check_task(c, t.assignment, task, field);
+    if (has_task(t, task)) c.fail(field, "\"" + task + "\" is listed twice");
+    t.tasks.push_back(task);
+  }
+}
+
+visibility read_visibility(const checker& c, const json& j) {
+  const std::string v = c.string(j, "visibility");
+  if (v == "visible") return visibility::visible;
+  if (v == "hidden") return visibility::hidden;
+  if (v == "after_due_date") return visibility::after_due_date;
+  if (v == "after_published") return visibility::after_published;
+  c.fail("visibility", "\"" + v +
+                           "\" is not a Gradescope visibility; expected visible, hidden, after_due_date or "
+                           "after_published");
+}
+
+// A test that runs a driver exercises some task, and its name starts with one of them.
+void check_tasks_named(const checker& c, const test_spec& t) {
+  if (t.tasks.empty())
+    c.fail("tasks",
+           "is empty; expected the task ids the test exercises, e.g. [\"" + task_prefix(t.assignment) + "T1\"]");
+  bool named = false;
+  for (const std::string& task : t.tasks) named = named || t.name.rfind(task, 0) == 0;
+  if (!named) c.fail("name", "\"" + t.name + "\" does not start with one of its tasks (" + t.tasks[0] + ", ...)");
+}
+
+}  // namespace
+
+test_spec load_test(const std::filesystem::path& file, const std::string& assignment) {
+  const checker c(file);
+  const json j = read_test_file(c, file);
   test_spec t;
   t.file = file;
   t.assignment = assignment;
   t.id = c.string(c.require(j, "id", ""), "id");
-  for (char ch : t.id)
-    if (!(std::islower(static_cast<unsigned char>(ch)) || std::isdigit(static_cast<unsigned char>(ch)) || ch == '-' ||
-          ch == '_' || ch == '.'))
-      c.fail("id", "\"" + t.id + "\" has the character '" + std::string(1, ch) + "'; expected " +
-                       checker::expected_for("id"));
+  check_id(c, t.id);
   t.name = c.string(c.require(j, "name", ""), "name");
-
-  const json& tasks = c.require(j, "tasks", "");
-  if (!tasks.is_array()) c.fail("tasks", "expected " + checker::expected_for("tasks"));
-  std::string prefix = assignment;
-  std::transform(prefix.begin(), prefix.end(), prefix.begin(), [](unsigned char ch) { return std::toupper(ch); });
-  for (size_t i = 0; i < tasks.size(); ++i) {
-    const std::string task = c.string(tasks[i], "tasks[" + std::to_string(i) + "]");
-    auto known = known_tasks().find(assignment);
-    bool ok;
-    if (known != known_tasks().end()) {
-      ok = std::find(known->second.begin(), known->second.end(), task) != known->second.end();
-    } else {
-      ok = task.size() > prefix.size() + 1 && task.rfind(prefix + "T", 0) == 0 &&
-           std::all_of(task.begin() + prefix.size() + 1, task.end(), [](unsigned char ch) { return std::isdigit(ch); });
-    }
-    if (!ok) {
-      std::string list;
-      if (known != known_tasks().end())
-        for (const std::string& k : known->second) list += (list.empty() ? "" : ", ") + k;
-      else
-        list = prefix + "T1, " + prefix + "T2, ...";
-      c.fail("tasks[" + std::to_string(i) + "]",
-             "\"" + task + "\" is not a task of " + assignment + "; expected " + list);
-    }
-    if (has_task(t, task)) c.fail("tasks[" + std::to_string(i) + "]", "\"" + task + "\" is listed twice");
-    t.tasks.push_back(task);
-  }
-
+  read_tasks(c, t, c.require(j, "tasks", ""));
   t.points = c.number(c.require(j, "points", ""), "points", 0, 1000);
-  if (j.contains("visibility")) {
-    const std::string v = c.string(j["visibility"], "visibility");
-    if (v == "visible")
-      t.visibility = visibility::visible;
-    else if (v == "hidden")
-      t.visibility = visibility::hidden;
-    else if (v == "after_due_date")
-      t.visibility = visibility::after_due_date;
-    else if (v == "after_published")
-      t.visibility = visibility::after_published;
-    else
-      c.fail("visibility", "\"" + v +
-                               "\" is not a Gradescope visibility; expected visible, hidden, after_due_date or "
-                               "after_published");
-  }
+  if (j.contains("visibility")) t.visibility = read_visibility(c, j["visibility"]);
   if (j.contains("time_limit_s")) t.time_limit_s = c.number(j["time_limit_s"], "time_limit_s", 0.1, 600);
   if (j.contains("bonus")) t.bonus = c.boolean(j["bonus"], "bonus");
   if (j.contains("comment") && !j["comment"].is_string()) c.fail("comment", "expected a string");
@@ -506,13 +554,7 @@ test_spec load_test(const std::filesystem::path& file, const std::string& assign
   t.input = c.require(j, "input", "");
   check_input(c, t);
   const bool build = t.input["kind"] == "build";
-  if (t.tasks.empty() && !build)
-    c.fail("tasks", "is empty; expected the task ids the test exercises, e.g. [\"" + prefix + "T1\"]");
-  if (!build) {
-    bool named = false;
-    for (const std::string& task : t.tasks) named = named || t.name.rfind(task, 0) == 0;
-    if (!named) c.fail("name", "\"" + t.name + "\" does not start with one of its tasks (" + t.tasks[0] + ", ...)");
-  }
+  if (!build) check_tasks_named(c, t);
   check_metric(c, t, c.require(j, "metric", ""));
   t.rubric = j.contains("rubric") ? c.string(j["rubric"], "rubric") : build ? "format" : t.tasks[0];
   return t;
