@@ -78,6 +78,89 @@ cv::Mat side_by_side(const std::vector<float>& in, const std::vector<float>& out
   return canvas;
 }
 
+// One function per task: it prints what the task returns on the handout's examples.
+
+void print_rotate_then_translate() {
+  const Eigen::Vector3f q = rotate_then_translate({2, 1, 1}, 45, 1, 2);
+  std::printf("  P' = %s   (homogeneous %s)\n", str(Eigen::Vector2f(q.head<2>())).c_str(), str(q).c_str());
+}
+
+void print_vectors() {
+  const Eigen::Vector3f a(1, 2, 3), b(4, 5, 6);
+  std::printf("  dot_product(a, b)   = %.4f\n", dot_product(a, b));
+  const float theta = angle_between(a, b);
+  std::printf("  angle_between(a, b) = %.4f rad = %.2f degrees\n", theta, theta * 180 / M_PI);
+  std::printf("  project_onto(b, a)  = %s\n", str(project_onto(b, a)).c_str());
+  std::printf("  cross_product(a, b) = %s\n", str(cross_product(a, b)).c_str());
+}
+
+void print_point_in_triangle() {
+  const Eigen::Vector2f a(0, 0), b(4, 0), c(0, 4);
+  for (const Eigen::Vector2f& p : {Eigen::Vector2f(1, 1), Eigen::Vector2f(3, 3), Eigen::Vector2f(2, 0)}) {
+    const char* ccw = point_in_triangle(p, a, b, c) ? "inside" : "outside";
+    const char* cw = point_in_triangle(p, a, c, b) ? "inside" : "outside";
+    std::printf("  (%g, %g)  %-8s (clockwise order a, c, b: %s)\n", p.x(), p.y(), ccw, cw);
+  }
+}
+
+void print_linear_maps() {
+  const Eigen::Vector2f p(2, 1);
+  std::printf("  scale_2d(2, 3)            P -> %s\n", str(apply(scale_2d(2, 3), p)).c_str());
+  std::printf("  reflect_about_x_axis_2d() P -> %s\n", str(apply(reflect_about_x_axis_2d(), p)).c_str());
+  std::printf("  reflect_about_y_axis_2d() P -> %s\n", str(apply(reflect_about_y_axis_2d(), p)).c_str());
+  std::printf("  shear_x_2d(1)             P -> %s\n", str(apply(shear_x_2d(1), p)).c_str());
+  std::printf("  rotate_2d(90)             P -> %s\n", str(apply(rotate_2d(90), p)).c_str());
+}
+
+void print_translation_and_rotation() {
+  const Eigen::Vector2f p(2, 1), q(1, 0);
+  std::printf("  translate_2d(1, 2)                  P = (2, 1) -> %s\n", str(apply(translate_2d(1, 2), p)).c_str());
+  std::printf("  rotate_about_2d((1, 1), 90)         P = (2, 1) -> %s\n",
+              str(apply(rotate_about_2d({1, 1}, 90), p)).c_str());
+  std::printf("  rotate_2d(90) * translate_2d(1, 0)  Q = (1, 0) -> %s   (translate first, then rotate)\n",
+              str(apply(rotate_2d(90) * translate_2d(1, 0), q)).c_str());
+  std::printf("  translate_2d(1, 0) * rotate_2d(90)  Q = (1, 0) -> %s   (rotate first, then translate)\n",
+              str(apply(translate_2d(1, 0) * rotate_2d(90), q)).c_str());
+}
+
+void print_convolve_1d() {
+  const std::vector<float> signal{1, 3, 5, 3, 7, 1, 3, 8, 6, 4};
+  const std::vector<float> out = convolve_1d(signal, {0.25f, 0.5f, 0.25f});
+  std::printf("  signal: %s\n", str(signal).c_str());
+  std::printf("  output: %s\n", str(out).c_str());
+  if (out.size() != signal.size())
+    std::printf("  wrong length: %zu samples out for %zu in\n", out.size(), signal.size());
+  else
+    std::printf("  output[1] = %g (1/4 * 1 + 1/2 * 3 + 1/4 * 5 = 3)\n", out[1]);
+}
+
+// Prints the blurred white pixel and checkerboard, and writes the picture to `output`. Returns
+// the app's exit status: 1 when the picture could not be written.
+int print_and_draw_box_filter(const std::string& output) {
+  const std::vector<float> in = test_pattern();
+  std::vector<float> out = box_filter_3x3(in, kWidth, kHeight);
+  if (out.size() != in.size()) {
+    std::printf("  wrong size: %zu pixels out for %zu in; drawing black instead\n", out.size(), in.size());
+    out.assign(in.size(), 0.0f);
+  }
+  std::printf("  the single white pixel at (x, y) = (%d, %d) and its 8 neighbours become:\n", kDotX, kDotY);
+  for (int y = kDotY - 1; y <= kDotY + 1; ++y) {
+    std::printf("   ");
+    for (int x = kDotX - 1; x <= kDotX + 1; ++x) std::printf(" %.4f", out[y * kWidth + x]);
+    std::printf("\n");
+  }
+  std::printf("  the 1-pixel checkerboard at (60, 8) and (61, 8): %.4f %.4f (4/9 and 5/9 make it flat grey)\n",
+              out[8 * kWidth + 60], out[8 * kWidth + 61]);
+  try {
+    rst::write_png(output, side_by_side(in, out));
+    std::printf("  wrote %s (left: input, right: blurred)\n", output.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "a0: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,83 +169,15 @@ int main(int argc, char** argv) {
   cli.add_option("output", output, "Where to write the PNG of the box filter (A0T7)")->capture_default_str();
   CLI11_PARSE(cli, argc, argv);
 
-  run_task("A0T1 rotate_then_translate: P = (2, 1), rotated 45 degrees about the origin, then moved by (1, 2)", [] {
-    const Eigen::Vector3f q = rotate_then_translate({2, 1, 1}, 45, 1, 2);
-    std::printf("  P' = %s   (homogeneous %s)\n", str(Eigen::Vector2f(q.head<2>())).c_str(), str(q).c_str());
-  });
-
-  run_task("A0T2 vectors: a = (1, 2, 3), b = (4, 5, 6)", [] {
-    const Eigen::Vector3f a(1, 2, 3), b(4, 5, 6);
-    std::printf("  dot_product(a, b)   = %.4f\n", dot_product(a, b));
-    const float theta = angle_between(a, b);
-    std::printf("  angle_between(a, b) = %.4f rad = %.2f degrees\n", theta, theta * 180 / M_PI);
-    std::printf("  project_onto(b, a)  = %s\n", str(project_onto(b, a)).c_str());
-    std::printf("  cross_product(a, b) = %s\n", str(cross_product(a, b)).c_str());
-  });
-
-  run_task("A0T3 point_in_triangle: triangle (0, 0), (4, 0), (0, 4)", [] {
-    const Eigen::Vector2f a(0, 0), b(4, 0), c(0, 4);
-    for (const Eigen::Vector2f& p : {Eigen::Vector2f(1, 1), Eigen::Vector2f(3, 3), Eigen::Vector2f(2, 0)}) {
-      const char* ccw = point_in_triangle(p, a, b, c) ? "inside" : "outside";
-      const char* cw = point_in_triangle(p, a, c, b) ? "inside" : "outside";
-      std::printf("  (%g, %g)  %-8s (clockwise order a, c, b: %s)\n", p.x(), p.y(), ccw, cw);
-    }
-  });
-
-  run_task("A0T4 linear maps applied to P = (2, 1)", [] {
-    const Eigen::Vector2f p(2, 1);
-    std::printf("  scale_2d(2, 3)            P -> %s\n", str(apply(scale_2d(2, 3), p)).c_str());
-    std::printf("  reflect_about_x_axis_2d() P -> %s\n", str(apply(reflect_about_x_axis_2d(), p)).c_str());
-    std::printf("  reflect_about_y_axis_2d() P -> %s\n", str(apply(reflect_about_y_axis_2d(), p)).c_str());
-    std::printf("  shear_x_2d(1)             P -> %s\n", str(apply(shear_x_2d(1), p)).c_str());
-    std::printf("  rotate_2d(90)             P -> %s\n", str(apply(rotate_2d(90), p)).c_str());
-  });
-
-  run_task("A0T5 translation, rotation about a point, and why the order matters", [] {
-    const Eigen::Vector2f p(2, 1), q(1, 0);
-    std::printf("  translate_2d(1, 2)                  P = (2, 1) -> %s\n", str(apply(translate_2d(1, 2), p)).c_str());
-    std::printf("  rotate_about_2d((1, 1), 90)         P = (2, 1) -> %s\n",
-                str(apply(rotate_about_2d({1, 1}, 90), p)).c_str());
-    std::printf("  rotate_2d(90) * translate_2d(1, 0)  Q = (1, 0) -> %s   (translate first, then rotate)\n",
-                str(apply(rotate_2d(90) * translate_2d(1, 0), q)).c_str());
-    std::printf("  translate_2d(1, 0) * rotate_2d(90)  Q = (1, 0) -> %s   (rotate first, then translate)\n",
-                str(apply(translate_2d(1, 0) * rotate_2d(90), q)).c_str());
-  });
-
-  run_task("A0T6 convolve_1d with the filter (1/4, 1/2, 1/4), clamp-to-edge", [] {
-    const std::vector<float> signal{1, 3, 5, 3, 7, 1, 3, 8, 6, 4};
-    const std::vector<float> out = convolve_1d(signal, {0.25f, 0.5f, 0.25f});
-    std::printf("  signal: %s\n", str(signal).c_str());
-    std::printf("  output: %s\n", str(out).c_str());
-    if (out.size() != signal.size())
-      std::printf("  wrong length: %zu samples out for %zu in\n", out.size(), signal.size());
-    else
-      std::printf("  output[1] = %g (1/4 * 1 + 1/2 * 3 + 1/4 * 5 = 3)\n", out[1]);
-  });
-
+  run_task("A0T1 rotate_then_translate: P = (2, 1), rotated 45 degrees about the origin, then moved by (1, 2)",
+           print_rotate_then_translate);
+  run_task("A0T2 vectors: a = (1, 2, 3), b = (4, 5, 6)", print_vectors);
+  run_task("A0T3 point_in_triangle: triangle (0, 0), (4, 0), (0, 4)", print_point_in_triangle);
+  run_task("A0T4 linear maps applied to P = (2, 1)", print_linear_maps);
+  run_task("A0T5 translation, rotation about a point, and why the order matters", print_translation_and_rotation);
+  run_task("A0T6 convolve_1d with the filter (1/4, 1/2, 1/4), clamp-to-edge", print_convolve_1d);
   int status = 0;
-  run_task("A0T7 box_filter_3x3 on an 80 x 48 test pattern, clamp-to-edge", [&] {
-    const std::vector<float> in = test_pattern();
-    std::vector<float> out = box_filter_3x3(in, kWidth, kHeight);
-    if (out.size() != in.size()) {
-      std::printf("  wrong size: %zu pixels out for %zu in; drawing black instead\n", out.size(), in.size());
-      out.assign(in.size(), 0.0f);
-    }
-    std::printf("  the single white pixel at (x, y) = (%d, %d) and its 8 neighbours become:\n", kDotX, kDotY);
-    for (int y = kDotY - 1; y <= kDotY + 1; ++y) {
-      std::printf("   ");
-      for (int x = kDotX - 1; x <= kDotX + 1; ++x) std::printf(" %.4f", out[y * kWidth + x]);
-      std::printf("\n");
-    }
-    std::printf("  the 1-pixel checkerboard at (60, 8) and (61, 8): %.4f %.4f (4/9 and 5/9 make it flat grey)\n",
-                out[8 * kWidth + 60], out[8 * kWidth + 61]);
-    try {
-      rst::write_png(output, side_by_side(in, out));
-      std::printf("  wrote %s (left: input, right: blurred)\n", output.c_str());
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "a0: %s\n", e.what());
-      status = 1;
-    }
-  });
+  run_task("A0T7 box_filter_3x3 on an 80 x 48 test pattern, clamp-to-edge",
+           [&] { status = print_and_draw_box_filter(output); });
   return status;
 }
