@@ -15,6 +15,7 @@ add_library(grader_evaluation STATIC
   metrics/shared_edges.cpp
   metrics/metric_image.cpp
   data/png_file.cpp
+  data/rubric_file.cpp
   feedback.cpp
   mistakes.cpp
   evaluate.cpp)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/job_pool.h"
+#include "evaluation/data/rubric_file.h"
 #include "sandbox/driver_run.h"
 
 namespace grader {
@@ -136,7 +137,10 @@ std::vector<test_spec> load_assignment_tests(const manifest& kit, const std::str
   std::vector<fs::path> dirs;
   if (fs::is_directory(kit.tests_dir(assignment))) dirs.push_back(kit.tests_dir(assignment));
   dirs.insert(dirs.end(), extra_test_dirs.begin(), extra_test_dirs.end());
-  return load_tests(dirs, assignment);
+  std::vector<test_spec> tests = load_tests(dirs, assignment);
+  const fs::path rubric_file = kit.root / "grader" / "rubrics" / (assignment + ".json");
+  if (fs::exists(rubric_file)) weigh_conventions(tests, load_rubric(rubric_file));
+  return tests;
 }
 
 grading_context prepare_grading(const manifest& kit, const std::string& assignment,

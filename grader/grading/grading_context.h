@@ -37,7 +37,8 @@ struct grading_context {
   std::vector<prepared_test> tests;
 };
 
-// The assignment's tests: grader/tests/<a>/ (when it exists) plus the extra folders, in that order.
+// The assignment's tests: grader/tests/<a>/ (when it exists) plus the extra folders, in that order,
+// their points weighed by the conventions of grader/rubrics/<a>.json (when it exists).
 std::vector<test_spec> load_assignment_tests(const manifest& kit, const std::string& assignment,
                                              const std::vector<std::filesystem::path>& extra_test_dirs);
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -14,16 +13,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-[[noreturn]] void fail(const fs::path& file, const std::string& field, const std::string& what) {
-  throw spec_error(file.string() + (field.empty() ? "" : ": \"" + field + "\"") + ": " + what);
-}
-
-std::string text_field(const fs::path& file, const json& j, const std::string& key, const std::string& where) {
-  if (!j.contains(key) || !j[key].is_string() || j[key].get<std::string>().empty())
-    fail(file, where + key, "expected a non-empty string");
-  return j[key];
-}
 
 // What one "error" of a metric is, for the credit column.
 std::string error_unit(const std::string& metric) {
@@ -50,42 +39,6 @@ std::string cell(std::string text) {
 
 }  // namespace
 
-rubric load_rubric(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) fail(file, "", "cannot be read (every assignment needs its rubric file)");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::exception& e) {
-    fail(file, "", std::string("is not valid JSON: ") + e.what());
-  }
-  if (!j.is_object() || !j.contains("rows") || !j["rows"].is_array() || j["rows"].empty())
-    fail(file, "rows", "expected a non-empty array of rows {id, title, points, checks, bonus}");
-  rubric r;
-  r.file = file;
-  for (size_t i = 0; i < j["rows"].size(); ++i) {
-    const json& row = j["rows"][i];
-    const std::string where = "rows[" + std::to_string(i) + "].";
-    if (!row.is_object()) fail(file, where.substr(0, where.size() - 1), "expected an object");
-    rubric_row out;
-    out.id = text_field(file, row, "id", where);
-    out.title = text_field(file, row, "title", where);
-    out.checks = text_field(file, row, "checks", where);
-    if (!row.contains("points") || !row["points"].is_number() || row["points"].get<double>() < 0)
-      fail(file, where + "points", "expected a number >= 0");
-    out.points = row["points"];
-    if (row.contains("bonus")) {
-      if (!row["bonus"].is_boolean()) fail(file, where + "bonus", "expected true or false");
-      out.bonus = row["bonus"];
-    }
-    for (const rubric_row& before : r.rows) {
-      if (before.id == out.id) fail(file, where + "id", "\"" + out.id + "\" is listed twice");
-    }
-    r.rows.push_back(out);
-  }
-  return r;
-}
-
 std::string rubric_begin_marker(const std::string& a) {
   return "<!-- rubric begin: generated from grader/rubrics/" + a + ".json and grader/tests/" + a +
          "/ by `build/bin/grader rubric " + a + " --handout assignments/" + a +
@@ -109,7 +62,7 @@ std::string rubric_markdown(const rubric& r, const std::vector<test_spec>& tests
   md << "| Points | Row | Checked by | Tests |\n| --- | --- | --- | --- |\n";
   double total = 0, bonus = 0;
   for (const rubric_row& row : r.rows) {
-    if (std::abs(points[row.id] - row.points) > 1e-9)
+    if (std::abs(points[row.id] - row.points) > 1e-6)
       throw spec_error(r.file.string() + ": the row \"" + row.id + "\" has " + points_text(row.points) +
                        " points, but its tests in grader/tests/" + a + " add up to " + points_text(points[row.id]));
     (row.bonus ? bonus : total) += row.points;
@@ -118,6 +71,11 @@ std::string rubric_markdown(const rubric& r, const std::vector<test_spec>& tests
   }
   md << "| **" << points_text(total) << "**" << (bonus > 0 ? " + " + points_text(bonus) + " bonus" : "")
      << " | | | |\n\n";
+  for (const rubric_convention& c : r.conventions) {
+    md << "Of the row \"" << c.row << "\", " << c.title << " is worth "
+       << (c.points <= 0 ? std::string("no points") : points_text(c.points) + " points")
+       << " (`conventions` in `grader/rubrics/" << a << ".json`): " << c.feedback << "\n\n";
+  }
 
   md << "The public tests (run them with `build/bin/grader selftest " << a
      << "`; the hidden ones check further cases of the same rows):\n\n"

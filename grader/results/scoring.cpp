@@ -15,7 +15,10 @@ test_result scored_test(const test_spec& spec, const evaluation& e) {
   r.score = round_points(fraction * spec.points);
   r.status = fraction >= 1 - 1e-9 ? test_status::passed : test_status::failed;
   r.output = e.message;
+  if (r.status == test_status::failed && !spec.convention_note.empty())
+    r.output += (r.output.empty() ? "" : "\n") + spec.convention_note;
   r.mistake = e.mistake;
+  r.mistakes = e.mistakes;
   r.images = e.images;
   return r;
 }

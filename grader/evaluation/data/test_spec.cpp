@@ -461,7 +461,8 @@ json read_test_file(const checker& c, const std::filesystem::path& file) {
   if (!j.is_object()) c.fail("", "expected a JSON object with id, name, tasks, points, visibility, input and metric");
   c.only_keys(
       j, "",
-      {"id", "name", "tasks", "points", "visibility", "time_limit_s", "input", "metric", "rubric", "bonus", "comment"});
+      {"id", "name", "tasks", "points", "visibility", "time_limit_s", "input", "metric", "rubric", "bonus", "convention",
+       "comment"});
   return j;
 }
 
@@ -549,6 +550,7 @@ test_spec load_test(const std::filesystem::path& file, const std::string& assign
   if (j.contains("visibility")) t.visibility = read_visibility(c, j["visibility"]);
   if (j.contains("time_limit_s")) t.time_limit_s = c.number(j["time_limit_s"], "time_limit_s", 0.1, 600);
   if (j.contains("bonus")) t.bonus = c.boolean(j["bonus"], "bonus");
+  if (j.contains("convention")) t.convention = c.string(j["convention"], "convention");
   if (j.contains("comment") && !j["comment"].is_string()) c.fail("comment", "expected a string");
 
   t.input = c.require(j, "input", "");

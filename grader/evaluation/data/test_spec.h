@@ -39,6 +39,10 @@ struct test_spec {
   // a build test), and whether its points are bonus (on top of the assignment's maximum).
   std::string rubric;
   bool bonus = false;
+  // A rule a course may not teach, which the rubric file weighs ("convention": "top-left";
+  // rubric_file.h): its id, and the note a failed test of it adds to its feedback.
+  std::string convention;
+  std::string convention_note;
   // A "scene" input: what the driver draws of its scene (read at load time; scene_test_input.h).
   struct scene_drawing {
     bool filled = false;  // filled triangles; false: a wireframe

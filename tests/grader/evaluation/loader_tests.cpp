@@ -1,11 +1,14 @@
 // The test-file loader (grader/test_spec.cpp): errors that name the file, the field and what was
 // expected; and the shipped test files: they load, and their points follow the handouts' rubrics.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <map>
 #include <set>
 
+#include "support/assignments.h"
 #include "support/run_driver.h"
+#include "evaluation/data/rubric_file.h"
 #include "evaluation/data/test_spec.h"
 
 using Catch::Matchers::Contains;
@@ -231,19 +234,14 @@ TEST_CASE("loader: a folder of tests, sorted, with unique ids", "[grader][loader
 }
 
 TEST_CASE("the shipped tests load, and their points follow the handouts' rubrics", "[grader][loader]") {
-  // Points per rubric row: assignments/<a>/README.md.
-  const std::map<std::string, std::map<std::string, double>> rubric{
-      {"a0", {{"A0T1", 2}, {"A0T2", 2}, {"A0T3", 1}, {"A0T4", 2}, {"A0T5", 1}, {"A0T6", 1}, {"A0T7", 1}}},
-      {"a1", {{"format", 5}, {"A1T1", 5}, {"A1T2", 10}, {"A1 wireframe", 10}, {"A1T3", 5}, {"A1T4", 0}}},
-      {"a2", {{"format", 5}, {"A2T2 coverage", 20}, {"A2T1", 10}, {"A2T2 z-buffer", 10}, {"A2T3", 5}}},
-      // The models bonus (+3) has no tests: the instructor grades it.
-      {"a3", {{"format", 5}, {"A3T1", 10}, {"A3T2", 20}, {"A3T3", 5}, {"A3T4 A3T5", 10}, {"A3T6", 5}}},
-  };
-  const std::map<std::string, std::set<std::string>> bonus{
-      {"a0", {}}, {"a1", {"A1T3"}}, {"a2", {"A2T3"}}, {"a3", {"A3T6"}}};
-  for (const auto& [assignment, rows] : rubric) {
+  // Points per rubric row: grader/rubrics/<a>.json (the handouts' tables are generated from it),
+  // after its conventions have weighed the tests.
+  for (const std::string& assignment : grader_test::assignments()) {
     INFO("grader/tests/" << assignment);
-    const auto tests = load_tests({std::filesystem::path(GRADER_TESTS_DIR) / assignment}, assignment);
+    const std::filesystem::path tests_dir = std::filesystem::path(GRADER_TESTS_DIR) / assignment;
+    const grader::rubric r = grader::load_rubric(tests_dir / ".." / ".." / "rubrics" / (assignment + ".json"));
+    auto tests = load_tests({tests_dir}, assignment);
+    grader::weigh_conventions(tests, r);
     std::map<std::string, double> points;
     std::map<std::string, int> count;
     int visible = 0, hidden = 0;
@@ -252,13 +250,15 @@ TEST_CASE("the shipped tests load, and their points follow the handouts' rubrics
       points[t.rubric] += t.points;
       ++count[t.rubric];
       (t.visibility == grader::visibility::visible ? visible : hidden)++;
-      CHECK(t.bonus == (bonus.at(assignment).count(t.rubric) == 1));
-      CHECK(rows.count(t.rubric) == 1);
+      const auto row = std::find_if(r.rows.begin(), r.rows.end(), [&](const grader::rubric_row& x) { return x.id == t.rubric; });
+      REQUIRE(row != r.rows.end());
+      CHECK(t.bonus == row->bonus);
     }
-    for (const auto& [row, expected] : rows) {
-      INFO("rubric row " << row);
-      CHECK(points[row] == Approx(expected));
-      if (row != "format") CHECK(count[row] >= 2);  // several tests per row
+    for (const grader::rubric_row& row : r.rows) {
+      INFO("rubric row " << row.id);
+      CHECK(points[row.id] == Approx(row.points));
+      // Several tests per row; a row of no points may have none (A3's models bonus: the instructor grades it).
+      if (row.id != "format" && row.points > 0) CHECK(count[row.id] >= 2);
     }
     CHECK(visible >= 1);
     CHECK(hidden >= (assignment == "a0" ? 0 : 5));
