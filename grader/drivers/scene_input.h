@@ -8,7 +8,7 @@
 // screen-space triangles to draw_screen_triangles, so that output.json can list them: the trusted
 // side classifies pixels from the reference's list. "transform_screen" changes the screen-space
 // triangles before they are drawn; the grader uses it to run the reference with a classic mistake
-// (depth reversed, clockwise triangles dropped, pixel centres off by half a pixel).
+// (depth reversed, clockwise triangles dropped, pixel centres off by half a pixel, no depth test).
 
 #include <optional>
 
@@ -64,6 +64,21 @@ inline std::vector<Triangle> transform_screen(std::vector<Triangle> triangles, c
 // rasterizer of its own (black, depth +inf), a pixel drawn when it is no longer black. (A counter
 // inside the rasterizer would be a member that rasterize_triangle, a member function, could reset.)
 // A triangle whose draw throws counts what it drew before.
+// Draws the triangles in order; with "no_depth_test" in `how` (a "transform_screen" object, or a
+// "screen_triangles" input), each after the depth buffer is cleared, as a rasterize_triangle that
+// writes every covered pixel draws them: the triangle drawn last wins, and the depth buffer holds
+// its depth.
+inline void draw_in_order(rst::rasterizer& r, const std::vector<Triangle>& triangles, const json& how) {
+  if (!how.is_object() || !how.value("no_depth_test", false)) {
+    r.draw_screen_triangles(triangles);
+    return;
+  }
+  for (const Triangle& t : triangles) {
+    r.clear(rst::Buffers::Depth);
+    r.draw_screen_triangles({t});
+  }
+}
+
 inline std::vector<float> triangles_per_pixel(int width, int height, const std::vector<Triangle>& triangles) {
   std::vector<float> count(size_t(width) * height, 0.0f);
   for (const Triangle& t : triangles) {
@@ -96,7 +111,7 @@ inline json draw_screen_triangles(const json& input, const std::filesystem::path
   if (samples > 1) r.set_sample_pattern(pattern_for(samples));
   json output{{"kind", "image"}, {"samples", samples}};
   const json drawn = guarded([&] {
-    r.draw_screen_triangles(triangles);
+    draw_in_order(r, triangles, input);
     return json();
   });
   if (drawn.contains("threw")) output["threw"] = drawn["threw"];
@@ -183,7 +198,7 @@ inline json draw_scene(const json& input, const std::filesystem::path& out_dir) 
       }
       if (input.contains("transform_screen")) screen = transform_screen(screen, input["transform_screen"]);
       output["screen_triangles"] = triangles_json(screen);
-      r.draw_screen_triangles(screen);
+      draw_in_order(r, screen, input.value("transform_screen", json::object()));
     } else {
       rst::scene_course_draw(r, s, tasks).draw(angle, rst::Primitive::Line);
     }

@@ -87,6 +87,7 @@ std::string nothing_drawn_hint(const test_spec& t) {
   if (t.scene && !t.scene->filled)
     return "Nothing was drawn. If your projection is still the identity (the stub), or its last row is not "
            "(0 0 1 0), every point has w >= 0, which is behind the camera, and the triangle is clipped away.";
+  if (nothing_drawn_mistake(t)) return "Nothing was drawn.";  // the mistake's line says why
   return "Nothing was drawn: is the function still the stub? A covered pixel is drawn when its depth is less "
          "than depth_buf[get_index(x, y)], which starts at +inf.";
 }
@@ -135,13 +136,14 @@ std::optional<driver_output> mistake_output(const test_spec& test, const std::ve
   return model;
 }
 
-// The mistake whose model the student's output matches best (within full credit), if any.
-const mistake_model* closest_mistake(const test_spec& test, const driver_output& y, const driver_output& e,
+// The mistakes whose models the student's output matches best (within full credit), equally well,
+// in the models' order; empty when none does.
+std::vector<const mistake_model*> closest_mistakes(const test_spec& test, const driver_output& y, const driver_output& e,
                                      const coverage_map& map, const std::vector<mistake_model>& mistakes,
                                      const std::vector<std::filesystem::path>& mistake_outs, std::string& message) {
   const bool coverage = test.metric.kind == "coverage";
   double best = 0;
-  const mistake_model* named = nullptr;
+  std::vector<const mistake_model*> named;
   for (size_t i = 0; i < mistakes.size(); ++i) {
     bool from_reference = false;
     const std::optional<driver_output> model =
@@ -153,10 +155,10 @@ const mistake_model* closest_mistake(const test_spec& test, const driver_output&
                                        ? classify_for(test, geometry_of(mistakes[i].input, *model), *model->image)
                                        : coverage_map{};
     const double errors = compare(test, y, *model, from_reference ? &model_map : &map, from_reference, false).errors;
-    if (errors <= test.metric.full_credit_at && (!named || errors < best)) {
-      named = &mistakes[i];
-      best = errors;
-    }
+    if (errors > test.metric.full_credit_at || (!named.empty() && errors > best)) continue;
+    if (!named.empty() && errors < best) named.clear();
+    named.push_back(&mistakes[i]);
+    best = errors;
   }
   return named;
 }
@@ -199,9 +201,16 @@ void score(evaluation& ev, const test_spec& test, const driver_output& y, const 
   ev.fraction = credit(outcome.errors, test.metric);
   std::string message = outcome_lines(test, outcome, ev.fraction, y, e);
   if (ev.fraction < 1) {
-    if (const mistake_model* named = closest_mistake(test, y, e, map, mistakes, mistake_outs, message)) {
-      ev.mistake = named->id;
-      message += "Mistake (" + named->id + "): " + named->description + "\n";
+    std::vector<const mistake_model*> named = closest_mistakes(test, y, e, map, mistakes, mistake_outs, message);
+    const std::optional<mistake_model> nothing =
+        named.empty() && y.image && e.image && all_black(*y.image) && !all_black(*e.image)
+            ? nothing_drawn_mistake(test)
+            : std::nullopt;
+    if (nothing) named.push_back(&*nothing);
+    for (const mistake_model* m : named) ev.mistakes.push_back({m->id, m->description});
+    if (!named.empty()) {
+      ev.mistake = named.front()->id;
+      message += mistake_lines(ev.mistakes);
     }
   }
   if (ev.fraction < 1 && outcome.pixels && y.image)
@@ -273,6 +282,17 @@ evaluation evaluate(const test_spec& test, const std::filesystem::path& student_
     ev.message = "The grader failed while comparing this test's outputs. Please tell your instructor.";
   }
   return ev;
+}
+
+std::string mistake_lines(const std::vector<named_mistake>& mistakes) {
+  if (mistakes.empty()) return "";
+  if (mistakes.size() == 1) return "Mistake (" + mistakes[0].id + "): " + mistakes[0].description + "\n";
+  std::string ids;
+  for (size_t i = 0; i < mistakes.size(); ++i)
+    ids += (i == 0 ? "" : i + 1 == mistakes.size() ? " or " : ", ") + mistakes[i].id;
+  std::string out = "Mistake (" + ids + "): this test cannot tell them apart.\n";
+  for (const named_mistake& m : mistakes) out += "  " + m.id + ": " + m.description + "\n";
+  return out;
 }
 
 }  // namespace grader

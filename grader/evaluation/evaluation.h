@@ -27,12 +27,23 @@ struct image_triple {  // PNG files written into the report folder
   std::filesystem::path yours, expected, difference;
 };
 
+struct named_mistake {
+  std::string id, description;
+};
+
 struct evaluation {
   double fraction = 0;             // in [0, 1]; the score is fraction * points
   std::string message;             // numbers, ASCII rasters for tiny cases, what went wrong
-  std::optional<std::string> mistake;  // the id of the recognised mistake, if any
+  std::optional<std::string> mistake;  // the id of the recognised mistake, if any (the first of `mistakes`)
+  // The mistakes whose models explain the output best, equally well (a test may not tell two apart:
+  // with the nearer triangle drawn first, "no depth test" and "depth reversed" draw the same).
+  std::vector<named_mistake> mistakes;
   std::vector<image_triple> images;
 };
+
+// The message's lines that name the mistakes: "Mistake (id): description" for one; for several,
+// that the test cannot tell them apart, and each.
+std::string mistake_lines(const std::vector<named_mistake>& mistakes);
 
 // student_out / expected_out: the folders the driver wrote. mistake_outs[i] holds the reference
 // driver's outputs for mistakes[i] (empty path for output-only models). Images for the report go

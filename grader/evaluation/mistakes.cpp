@@ -39,6 +39,14 @@ const char* const kHalfPixel =
 const char* const kDepthReversed =
     "This is the picture with the depth order inverted: the farther triangle wins. In this kit smaller depth is "
     "closer and the depth buffer starts at +inf: draw when depth < depth_buf[get_index(x, y)].";
+const char* const kNoDepthTest =
+    "This is the picture with no depth test: every covered pixel is written, so where triangles overlap the one "
+    "drawn last wins, whichever is nearer. Compare before you write: draw only when depth < "
+    "depth_buf[get_index(x, y)], and store the depth then.";
+const char* const kDepthNeverPasses =
+    "Nothing passed the depth test: the depth buffer starts at +inf and smaller depth is closer, so a test such as "
+    "depth > depth_buf[get_index(x, y)] is never true. Draw when depth < depth_buf[get_index(x, y)]. (Or "
+    "rasterize_triangle is still the stub, which draws nothing.)";
 const char* const kBlackEdges =
     "This is per-triangle blending (\"black edges\"): one depth and one colour per pixel, the colour scaled by the "
     "covered fraction, which mixes in the black background, also along edges that two triangles share. Keep a "
@@ -51,6 +59,17 @@ const char* const kMissingNormalisation =
 const char* const kHalfVectorWrong =
     "This is Blinn-Phong with the half vector built from the view direction pointing away from the eye, "
     "h = unit(l - v): v must go from the point TO the eye, v = unit(eye_pos - point), and h = unit(l + v).";
+const char* const kHalfVectorUnnormalised =
+    "This is Blinn-Phong with the half vector not made unit length: h = l + v with l and v unit vectors is up to 2 "
+    "long, so n.h goes above 1 and pow(n.h, p) with p = 150 explodes into a huge highlight. Use h = (l + v) "
+    "normalised.";
+const char* const kNoDistanceFalloff =
+    "This is Blinn-Phong without the distance falloff: the light arriving at the point is its intensity / r^2, "
+    "with r the distance from the light to the point (here about 30 units, so r^2 is about 900). Divide the "
+    "light's intensity by r^2 before the diffuse and specular terms.";
+const char* const kAmbientPerLight =
+    "This is Blinn-Phong with the ambient term added once per light (inside the light loop): with the two lights "
+    "every channel is off by ka * amb_light_intensity * 255 = 12.75. Add the ambient term once, before the loop.";
 const char* const kSpecularUnclamped =
     "This is Blinn-Phong with the specular term pow(n.h, p) without max(0, n.h): p = 150 is even, so a normal "
     "facing away from the half vector gets a highlight. Use pow(max(0, n.h), p).";
@@ -100,7 +119,9 @@ void add_angle_mistakes(const test_spec& t, const function_info& f, std::vector<
 void add_phong_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   for (const auto& [name, message] :
        {std::pair{"missing_normalisation", kMissingNormalisation}, std::pair{"half_vector_wrong", kHalfVectorWrong},
-        std::pair{"specular_unclamped", kSpecularUnclamped}}) {
+        std::pair{"half_vector_unnormalised", kHalfVectorUnnormalised},
+        std::pair{"specular_unclamped", kSpecularUnclamped}, std::pair{"no_distance_falloff", kNoDistanceFalloff},
+        std::pair{"ambient_per_light", kAmbientPerLight}}) {
     json input = with_calls(t.input, [name = name](json args) {
       args.push_back(name);
       return args;
@@ -205,6 +226,11 @@ void add_screen_triangle_mistakes(const test_spec& t, std::vector<mistake_model>
     for (json& tri : input["triangles"])
       for (json& v : tri["v"]) v[2] = 1.0 - v[2].get<double>();
     out.push_back({"depth_reversed", kDepthReversed, input});
+    if (samples == 1) {
+      json last_wins = t.input;
+      last_wins["no_depth_test"] = true;
+      out.push_back({"no_depth_test", kNoDepthTest, last_wins});
+    }
   }
   if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
 }
@@ -242,7 +268,10 @@ void add_filled_scene_mistakes(const test_spec& t, std::vector<mistake_model>& o
   };
   out.push_back({"clockwise_rejected", kClockwise, transformed("drop_clockwise", true)});
   if (samples == 1) out.push_back({"half_pixel_off", kHalfPixel, transformed("offset", json::array({0.5, 0.5}))});
-  if (t.scene->triangles >= 2) out.push_back({"depth_reversed", kDepthReversed, transformed("depth_reversed", true)});
+  if (t.scene->triangles >= 2) {
+    out.push_back({"depth_reversed", kDepthReversed, transformed("depth_reversed", true)});
+    if (samples == 1) out.push_back({"no_depth_test", kNoDepthTest, transformed("no_depth_test", true)});
+  }
   if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
 }
 
@@ -367,6 +396,12 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
     return out;
   }
   return std::nullopt;
+}
+
+std::optional<mistake_model> nothing_drawn_mistake(const test_spec& t) {
+  const bool draws_with_depth = (t.scene && t.scene->filled) || t.input.value("kind", "") == "screen_triangles";
+  if (!draws_with_depth || !(has_task(t, "A2T2") || has_task(t, "A2T3"))) return std::nullopt;
+  return mistake_model{"depth_never_passes", kDepthNeverPasses, nullptr};
 }
 
 }  // namespace grader

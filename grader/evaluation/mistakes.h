@@ -17,6 +17,11 @@ namespace grader {
 std::optional<driver_output> output_model(const mistake_model& model, const test_spec& test,
                                           const driver_output& expected);
 
+// The mistake named when a test that draws with the depth test (A2T2, A2T3) gets an all-black
+// image: "depth_never_passes" (a comparison that is never true against the +inf the depth
+// buffer starts at), or the stub; empty for other tests.
+std::optional<mistake_model> nothing_drawn_mistake(const test_spec& t);
+
 // The lecture's M_ortho * M_persp->ortho with the given n and f (the reference has n = -zNear,
 // f = -zFar), t = tan(fov / 2) * |n| with the fov in degrees, or taken as radians.
 Eigen::Matrix4d lecture_projection(double fov, double aspect, double n, double f, bool fov_as_radians);

@@ -10,6 +10,7 @@
 #include "common/temp_dir.h"
 #include "intake.h"
 #include "link_plan.h"
+#include "results/likeliest_mistake.h"
 #include "results/scoring.h"
 #include "student_build.h"
 #include "test_runs.h"
@@ -141,6 +142,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   const std::vector<std::vector<size_t>> runnable_of = score_tests_without_runs(context, plan, build, result);
   const std::vector<test_batch> batches = plan_batches(context, runnable_of, jobs);
   const batch_times times = run_batches(context, plan, batches, work.path(), image_dir, jobs, result);
+  settle_mistakes(result.tests);
   result.execution_time = seconds_since(start);
   if (std::getenv("GRADER_TIMING")) print_timing(label, result, stages, build, plan, times);
   return result;

@@ -4,6 +4,7 @@
 add_library(grader_results STATIC
   gradebook.cpp
   gradescope_results.cpp
+  likeliest_mistake.cpp
   prairielearn_results.cpp
   report.cpp
   result_table.cpp

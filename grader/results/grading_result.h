@@ -21,6 +21,7 @@ struct test_result {
   test_status status = test_status::failed;
   std::string output;    // the feedback a student reads (run failures say what happened)
   std::optional<std::string> mistake;
+  std::vector<named_mistake> mistakes;  // what the evaluation named (likeliest_mistake.h may settle it)
   std::vector<image_triple> images;
   double wall_s = 0, cpu_s = 0;
 };

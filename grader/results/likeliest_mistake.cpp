@@ -1,0 +1,38 @@
+#include "likeliest_mistake.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+
+namespace grader {
+
+void settle_mistakes(std::vector<test_result>& tests) {
+  std::map<std::string, std::set<std::string>> named_alone;  // per task: the mistakes some test names alone
+  for (const test_result& t : tests) {
+    if (t.mistakes.size() == 1 && !t.spec.tasks.empty()) named_alone[t.spec.tasks.front()].insert(t.mistakes[0].id);
+  }
+  for (test_result& t : tests) {
+    if (t.mistakes.size() < 2 || t.spec.tasks.empty()) continue;
+    const std::set<std::string>& alone = named_alone[t.spec.tasks.front()];
+    std::vector<named_mistake> shown;
+    std::copy_if(t.mistakes.begin(), t.mistakes.end(), std::back_inserter(shown),
+                 [&](const named_mistake& m) { return alone.count(m.id) > 0; });
+    if (shown.size() != 1) continue;
+    const std::string before = mistake_lines(t.mistakes);
+    const size_t at = t.output.find(before);
+    if (at == std::string::npos) continue;
+    std::string others;
+    for (const named_mistake& m : t.mistakes) {
+      if (m.id != shown[0].id) others += (others.empty() ? "" : ", ") + m.id;
+    }
+    const std::string after = "Mistake (" + shown[0].id + "): " + shown[0].description + " (This test alone could " +
+                              "also be " + others + "; other tests of " + t.spec.tasks.front() + " show " +
+                              shown[0].id + ".)\n";
+    t.output.replace(at, before.size(), after);
+    t.mistake = shown[0].id;
+    t.mistakes = shown;
+  }
+}
+
+}  // namespace grader
