@@ -68,8 +68,9 @@ const char* const kNoDistanceFalloff =
     "with r the distance from the light to the point (here about 30 units, so r^2 is about 900). Divide the "
     "light's intensity by r^2 before the diffuse and specular terms.";
 const char* const kAmbientPerLight =
-    "This is Blinn-Phong with the ambient term added once per light (inside the light loop): with the two lights "
-    "every channel is off by ka * amb_light_intensity * 255 = 12.75. Add the ambient term once, before the loop.";
+    "This is Blinn-Phong with the ambient term added once per light, inside the light loop, as the course "
+    "skeleton's loop invites: with the two lights every channel is off by ka * amb_light_intensity * 255 = 12.75. "
+    "This kit's handout asks for the lecture's formula, the ambient term once: add it before the loop.";
 const char* const kSpecularUnclamped =
     "This is Blinn-Phong with the specular term pow(n.h, p) without max(0, n.h): p = 150 is even, so a normal "
     "facing away from the half vector gets a highlight. Use pow(max(0, n.h), p).";

@@ -26,7 +26,10 @@ std::string error_unit(const std::string& metric) {
 std::string credit_text(const test_spec& t) {
   if (is_build_test(t)) return "all or nothing: your files build";
   const std::string unit = error_unit(t.metric.kind);
-  const std::string full = "full at " + (t.metric.full_credit_at <= 0 ? std::string("0") : "≤ " + points_text(t.metric.full_credit_at)) + " " + unit;
+  const double scale = t.metric.params.value("error_scale", 0.0);
+  const std::string counted =
+      scale > 0 ? " (a value off by d beyond the tolerance counts min(1, d / " + points_text(scale) + "))" : "";
+  const std::string full = "full at " + (t.metric.full_credit_at <= 0 ? std::string("0") : "≤ " + points_text(t.metric.full_credit_at)) + " " + unit + counted;
   if (t.metric.zero_credit_at <= t.metric.full_credit_at + 1) return full + ", else none";
   return full + ", none at ≥ " + points_text(t.metric.zero_credit_at) + ", linear between";
 }

@@ -412,8 +412,8 @@ void check_metric(const checker& c, test_spec& t, const json& m) {
   metric_spec& spec = t.metric;
   spec.kind = c.string(c.require(m, "kind", "metric."), "metric.kind");
   static const std::map<std::string, std::set<std::string>> params{
-      {"matrix", {"abs_tolerance", "rel_tolerance", "homogeneous_scale"}},
-      {"values", {"abs_tolerance", "rel_tolerance"}},
+      {"matrix", {"abs_tolerance", "rel_tolerance", "homogeneous_scale", "error_scale"}},
+      {"values", {"abs_tolerance", "rel_tolerance", "error_scale"}},
       {"boolean", {"ambiguous_distance"}},
       {"throws", {}},
       {"coverage", {"ambiguous_distance", "depth_tie", "colour_threshold", "depth_tolerance", "shared_edge_tolerance"}},

@@ -68,6 +68,9 @@ std::string show_values(const std::vector<double>& v, size_t limit = 12) {
 struct tolerance {
   double abs = 0, rel = 0;
   bool homogeneous_scale = false;  // any positive multiple of the expected values is right
+  // 0: a value beyond the tolerance is one error. Else it counts by how far beyond it is, d:
+  // min(1, d / error_scale) errors, so that an output off by a small constant keeps most points.
+  double error_scale = 0;
 };
 
 // One call compared: the numbers (flattened), which of them are wrong, how many errors they
@@ -75,7 +78,8 @@ struct tolerance {
 struct call_comparison {
   std::vector<double> ev, yv;
   std::vector<bool> bad;
-  double errors = 0;
+  size_t wrong = 0;   // values beyond the tolerance
+  double errors = 0;  // what they count (error_scale)
   std::string problem;
 };
 
@@ -95,14 +99,15 @@ void compare_values(call_comparison& c, const tolerance& tol, bool matrix) {
   c.bad.assign(c.ev.size(), false);
   for (size_t k = 0; k < c.ev.size(); ++k) {
     const double target = s * c.ev[k];
-    if (!std::isfinite(c.yv[k]) || std::abs(c.yv[k] - target) > s * tol.abs + tol.rel * std::abs(target)) {
-      c.bad[k] = true;
-      ++c.errors;
-    }
+    const double allowed = s * tol.abs + tol.rel * std::abs(target), off = std::abs(c.yv[k] - target);
+    if (std::isfinite(c.yv[k]) && off <= allowed) continue;
+    c.bad[k] = true;
+    ++c.wrong;
+    c.errors += !std::isfinite(c.yv[k]) || tol.error_scale <= 0 ? 1.0 : std::min(1.0, (off - allowed) / tol.error_scale);
   }
-  if (c.errors > 0)
+  if (c.wrong > 0)
     c.problem =
-        fmt::format("{} of {} {} differ{}", c.errors, c.ev.size(), matrix ? "entries" : "values",
+        fmt::format("{} of {} {} differ{}", c.wrong, c.ev.size(), matrix ? "entries" : "values",
                     tol.homogeneous_scale ? " (any positive multiple of the expected matrix is accepted)" : "");
   for (size_t k = 0; k < c.yv.size(); ++k)
     if (!std::isfinite(c.yv[k])) {
@@ -178,7 +183,7 @@ std::string show_wrong_call(const test_spec& test, size_t i, const call_result& 
 metric_outcome compare_numbers(const test_spec& test, const std::vector<call_result>& yours,
                                const std::vector<call_result>& expected) {
   const tolerance tol{param(test.metric, "abs_tolerance", 1e-5), param(test.metric, "rel_tolerance", 1e-4),
-                      test.metric.params.value("homogeneous_scale", false)};
+                      test.metric.params.value("homogeneous_scale", false), param(test.metric, "error_scale", 0)};
   const bool matrix = test.metric.kind == "matrix";
   metric_outcome out;
   size_t wrong_calls = 0, shown = 0;
@@ -195,6 +200,10 @@ metric_outcome compare_numbers(const test_spec& test, const std::vector<call_res
   out.summary =
       wrong_calls == 0
           ? fmt::format("all {} calls match (tolerance {} + {} x |expected|)", expected.size(), tol.abs, tol.rel)
+          : tol.error_scale > 0
+          ? fmt::format("{} of {} calls differ: {:.3g} errors (tolerance {} + {} x |expected|; a value d beyond it "
+                        "counts min(1, d / {}) errors)",
+                        wrong_calls, expected.size(), out.errors, tol.abs, tol.rel, tol.error_scale)
           : fmt::format("{} of {} calls differ: {} wrong {} (tolerance {} + {} x |expected|)", wrong_calls,
                         expected.size(), out.errors, matrix ? "entries" : "values", tol.abs, tol.rel);
   out.details = details;

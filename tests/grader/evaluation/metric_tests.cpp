@@ -134,6 +134,23 @@ TEST_CASE("values: numbers, vectors and lists with a tolerance, and a shorter li
   CHECK(grade_calls(t, value({1, 2}), value({1, 2, 3})).fraction == 0);
 }
 
+TEST_CASE("values with error_scale: a value counts by how far beyond the tolerance it is", "[grader][metric]") {
+  // An output off by a small constant (A3's ambient added once per light: 12.75 in every channel)
+  // keeps most of its points; one far off costs a whole error, as without error_scale.
+  const auto t = spec({{"id", "v"},
+                       {"name", "A0T6 v"},
+                       {"tasks", {"A0T6"}},
+                       {"points", 1},
+                       {"input", {{"kind", "call"}, {"function", "convolve_1d"}, {"args", {{1, 2, 3}, {0, 1, 0}}}}},
+                       {"metric", {{"kind", "values"}, {"abs_tolerance", 2}, {"rel_tolerance", 0}, {"error_scale", 128}, {"zero_credit_at", 3}}}},
+                      "a0");
+  const auto offset = grade_calls(t, value({112.75, 112.75, 112.75}), value({100, 100, 100}));
+  CHECK(offset.fraction == Approx(1 - 3 * (10.75 / 128) / 3));
+  CHECK_THAT(offset.message, Contains("errors") && Contains("min(1, d / 128)"));
+  CHECK(grade_calls(t, value({100, 100, 400}), value({100, 100, 100})).fraction == Approx(2.0 / 3));
+  CHECK(grade_calls(t, value({101, 99, 102}), value({100, 100, 100})).fraction == 1);
+}
+
 TEST_CASE("boolean: answers that differ count, points within the ambiguous distance of an edge never do",
           "[grader][metric]") {
   const json tri = {{0, 0, 0}, {8, 0, 0}, {0, 8, 0}};
