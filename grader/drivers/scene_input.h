@@ -16,6 +16,7 @@
 #include "camera.h"
 #include "clip.h"
 #include "driver_io.h"
+#include "projection_mistakes.h"
 #include "scene_loader.h"
 #include "scene_test_input.h"
 #include "viewport.h"
@@ -178,6 +179,16 @@ inline json draw_scene(const json& input, const std::filesystem::path& out_dir) 
   rst::course_tasks tasks;
   tasks.model = [axis](float a) { return axis ? get_rotation(*axis, a) : get_model_matrix(a); };
   tasks.projection = get_projection_matrix;
+  // A projection mistake's model (projection_mistakes.h): the reference's matrix, changed.
+  if (input.contains("projection_mistake")) {
+    const std::string id = input["projection_mistake"];
+    if (!is_projection_mistake(id)) throw input_error("no projection mistake \"" + id + "\"");
+    tasks.projection = [id](float fov, float aspect, float z_near, float z_far) -> Eigen::Matrix4f {
+      return projection_with_mistake(
+          id, [](double f, double a, double n, double z) { return get_projection_matrix(float(f), float(a), float(n), float(z)); },
+          fov, aspect, z_near, z_far);
+    };
+  }
   tasks.look_at = [](Eigen::Vector3f eye, Eigen::Vector3f gaze, Eigen::Vector3f up) {
     return get_view_matrix(eye, gaze, up);
   };

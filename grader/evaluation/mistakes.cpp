@@ -7,6 +7,7 @@
 
 #include "evaluation/data/call_results.h"
 #include "evaluation/data/functions.h"
+#include "drivers/projection_mistakes.h"
 
 namespace grader {
 
@@ -27,6 +28,25 @@ const char* const kDegrees =
 const char* const kDegreesFov =
     "This is the projection with eye_fov taken as radians: std::tan takes radians, and eye_fov is in degrees. Use "
     "t = tan(eye_fov / 2 * M_PI / 180) * |n|.";
+const char* const kFovNotHalved =
+    "This is the projection with t = tan(eye_fov) * |n|: eye_fov is the whole vertical angle, from the bottom "
+    "of the image to its top, and t is the top, half of it: t = tan(eye_fov / 2 * M_PI / 180) * |n|.";
+const char* const kAspectInverted =
+    "This is the projection with the aspect ratio inverted, r = t / aspect: aspect_ratio is width / height, so "
+    "the right edge is r = aspect_ratio * t.";
+const char* const kProjectionNegated =
+    "This is the expected matrix times -1 (its last row is (0 0 -1 0)). In this kit, as in the lecture, n = "
+    "-zNear and f = -zFar and the last row is (0 0 1 0), so w = z is negative in front of the camera; with the "
+    "matrix negated every point has w > 0, which is behind the camera, and the triangle is clipped away.";
+const char* const kZRowFlipped =
+    "This is the projection with its z row negated: the near plane maps to NDC z = -1 and the far plane to +1. "
+    "The lecture's matrix with n = -zNear and f = -zFar maps near to +1 and far to -1 "
+    "(docs/students/conventions.md), and the depth test relies on it.";
+const char* const kOpenGLProjection =
+    "This is OpenGL's perspective matrix (gluPerspective: last row (0 0 -1 0), near at NDC z = -1). This kit "
+    "follows the lecture: M_ortho * M_persp->ortho with n = -zNear and f = -zFar, last row (0 0 1 0), near at "
+    "NDC z = +1 (docs/students/conventions.md); with OpenGL's matrix every point is clipped away as behind the "
+    "camera.";
 const char* const kTransposed =
     "This is the rotation by -angle (the transposed matrix): the minus sign is on the wrong sin. Counter-clockwise "
     "is [cos -sin; sin cos].";
@@ -182,6 +202,15 @@ void add_clockwise_call_mistake(const test_spec& t, const function_info& f, std:
   if (cw && ccw) out.push_back({"clockwise_rejected", kClockwise, input});
 }
 
+// The messages of the projection mistakes of drivers/projection_mistakes.h, in its order.
+std::vector<std::pair<const char*, const char*>> projection_messages() {
+  return {{"fov_not_halved", kFovNotHalved},
+          {"aspect_inverted", kAspectInverted},
+          {"projection_negated", kProjectionNegated},
+          {"z_row_flipped", kZRowFlipped},
+          {"opengl_projection", kOpenGLProjection}};
+}
+
 void add_call_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   const function_info* f = find_function(t.assignment, t.input.value("function", ""));
   if (!f) return;
@@ -190,6 +219,7 @@ void add_call_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   if (f->name == "get_projection_matrix" || f->name == "project_to_ndc") {
     out.push_back({"positive_near_far", kPositiveNearFar, nullptr});
     out.push_back({"degrees_as_radians", kDegreesFov, nullptr});
+    for (const auto& [id, message] : projection_messages()) out.push_back({id, message, nullptr});
   }
   if (f->name == "insideTriangle" || f->name == "count_inside" || f->name == "point_in_triangle")
     add_clockwise_call_mistake(t, *f, out);
@@ -248,7 +278,14 @@ void add_shaded_triangle_mistakes(const test_spec& t, std::vector<mistake_model>
 
 // A wireframe scene: the projection and rotation mistakes, where the student's code draws them.
 void add_wireframe_scene_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
-  if (has_task(t, "A1T2")) out.push_back({"positive_near_far", kPositiveNearFarImage, nullptr});
+  if (has_task(t, "A1T2")) {
+    out.push_back({"positive_near_far", kPositiveNearFarImage, nullptr});
+    for (const auto& [id, message] : projection_messages()) {
+      json input = t.input;
+      input["projection_mistake"] = id;
+      out.push_back({id, message, input});
+    }
+  }
   const bool rotation_is_students = t.input.contains("rotation_axis") ? has_task(t, "A1T3") : has_task(t, "A1T1");
   if (rotation_is_students && t.input.value("angle", 0.0) != 0) {
     json d = t.input, tr = t.input;
@@ -345,7 +382,8 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
   if (!model.input.is_null()) return std::nullopt;
   const std::string kind = test.input.value("kind", "");
   driver_output out;
-  if (kind == "call" && (model.id == "positive_near_far" || model.id == "degrees_as_radians")) {
+  if (kind == "call" && (model.id == "positive_near_far" || model.id == "degrees_as_radians" ||
+                         driver::is_projection_mistake(model.id))) {
     const std::string f = test.input.value("function", "");
     const bool positive = model.id == "positive_near_far";
     const std::vector<call_result> ref = call_results(expected.doc);
@@ -357,8 +395,16 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
         continue;
       }
       const double near = a[2].get<double>(), far = a[3].get<double>();
-      const Eigen::Matrix4d p = lecture_projection(a[0].get<double>(), a[1].get<double>(), positive ? near : -near,
-                                                   positive ? far : -far, !positive);
+      const Eigen::Matrix4d p =
+          driver::is_projection_mistake(model.id)
+              ? driver::projection_with_mistake(
+                    model.id,
+                    [](double fov, double aspect, double n, double f) {
+                      return lecture_projection(fov, aspect, -n, -f, false);
+                    },
+                    a[0].get<double>(), a[1].get<double>(), near, far)
+              : lecture_projection(a[0].get<double>(), a[1].get<double>(), positive ? near : -near,
+                                   positive ? far : -far, !positive);
       json value = json::array();
       if (f == "get_projection_matrix") {
         for (int r = 0; r < 4; ++r) value.push_back(json::array({p(r, 0), p(r, 1), p(r, 2), p(r, 3)}));
