@@ -6,8 +6,9 @@
 //                {"kind": "image", "width", "height", "samples", ["threw"], ["screen_triangles"]}
 //   color.f32    width * height * 3 little-endian float32, RGB 0..255, row 0 = the top row
 //   depth.f32    width * height float32, the depth buffer (+inf where nothing was drawn)
-//   writes.f32   width * height float32, per pixel how many triangles drew it, each drawn alone
-//                (only for an input with "count_writes": true; output.json then says "writes": true)
+//   writes.f32   width * height * 3 float32, per pixel how many triangles claimed it (changed its
+//                colour or depth), the first and the second of them (-1: none), scene_input.h (only
+//                for an input with "count_writes": true; output.json then says "writes": true)
 // Matrices are arrays of rows. An exception from task code is recorded as "threw" (its what());
 // only a fault in the input itself (a grader bug) ends the driver with status 2.
 

@@ -10,6 +10,7 @@
 // triangles before they are drawn; the grader uses it to run the reference with a classic mistake
 // (depth reversed, clockwise triangles dropped, pixel centres off by half a pixel).
 
+#include <cmath>
 #include <optional>
 
 #include "a1.h"
@@ -59,23 +60,48 @@ inline std::vector<Triangle> transform_screen(std::vector<Triangle> triangles, c
   return out;
 }
 
-// For "count_writes": per pixel, how many of the triangles drew it, counted here, after the
-// student's code has returned, from buffers it never saw: each triangle drawn alone into a
-// rasterizer of its own (black, depth +inf), a pixel drawn when it is no longer black. (A counter
-// inside the rasterizer would be a member that rasterize_triangle, a member function, could reset.)
-// A triangle whose draw throws counts what it drew before.
-inline std::vector<float> triangles_per_pixel(int width, int height, const std::vector<Triangle>& triangles) {
-  std::vector<float> count(size_t(width) * height, 0.0f);
-  for (const Triangle& t : triangles) {
-    rst::rasterizer alone(width, height);
-    guarded([&] {
-      alone.draw_screen_triangles({t});
-      return json();
-    });
-    const std::vector<Eigen::Vector3f>& drawn = alone.frame_buffer();
-    for (size_t i = 0; i < count.size(); ++i) count[i] += !(drawn[i].maxCoeff() <= 0.5f) ? 1.0f : 0.0f;
+// For "count_writes": which triangles claimed each pixel, measured here, in buffers the student's
+// code never sees. The triangles are drawn one call each into the rasterizer of the picture, and
+// the driver keeps the colour and depth buffers from before each call: a triangle claims a pixel
+// when its call changed that pixel's colour (by more than half a level in a channel) or its depth.
+// A rewrite with the colour and depth already there (a resolve that writes every pixel of the
+// bounding box with the average of its samples) claims nothing. Per pixel, in get_index order,
+// three floats: how many triangles claimed it, the first and the second of them (their index in
+// the test's list; -1: none). (A counter inside the rasterizer would be a member that
+// rasterize_triangle, a member function, could reset; triangles drawn each into a rasterizer of
+// its own would be counted with whatever state the student's code keeps outside the rasterizer.)
+// A triangle whose draw throws claims what it changed before; the next ones are not drawn.
+inline void draw_claiming(rst::rasterizer& r, const std::vector<Triangle>& triangles, std::vector<float>& claims) {
+  const size_t pixels = r.frame_buffer().size();
+  claims.assign(pixels * 3, -1.0f);
+  for (size_t i = 0; i < pixels; ++i) claims[i * 3] = 0;
+  const auto same = [](float a, float b, float tolerance) {
+    return std::abs(a - b) <= tolerance || a == b || (std::isnan(a) && std::isnan(b));
+  };
+  for (size_t k = 0; k < triangles.size(); ++k) {
+    const std::vector<Eigen::Vector3f> colour = r.frame_buffer();
+    const std::vector<float> depth = r.depth_buffer();
+    const auto record = [&] {
+      const std::vector<Eigen::Vector3f>& colour_now = r.frame_buffer();
+      const std::vector<float>& depth_now = r.depth_buffer();
+      for (size_t i = 0; i < pixels; ++i) {
+        const bool claimed = !same(colour[i].x(), colour_now[i].x(), 0.5f) ||
+                             !same(colour[i].y(), colour_now[i].y(), 0.5f) ||
+                             !same(colour[i].z(), colour_now[i].z(), 0.5f) || !same(depth[i], depth_now[i], 0.0f);
+        if (!claimed) continue;
+        float* c = &claims[i * 3];
+        if (c[0] < 2) c[1 + int(c[0])] = float(k);
+        c[0] += 1;
+      }
+    };
+    try {
+      r.draw_screen_triangles({triangles[k]});
+    } catch (...) {
+      record();
+      throw;
+    }
+    record();
   }
-  return count;
 }
 
 inline json draw_screen_triangles(const json& input, const std::filesystem::path& out_dir) {
@@ -95,14 +121,19 @@ inline json draw_screen_triangles(const json& input, const std::filesystem::path
   rst::rasterizer r(width, height);
   if (samples > 1) r.set_sample_pattern(pattern_for(samples));
   json output{{"kind", "image"}, {"samples", samples}};
+  const bool count_writes = input.value("count_writes", false);
+  std::vector<float> claims;
   const json drawn = guarded([&] {
-    r.draw_screen_triangles(triangles);
+    if (count_writes)
+      draw_claiming(r, triangles, claims);
+    else
+      r.draw_screen_triangles(triangles);
     return json();
   });
   if (drawn.contains("threw")) output["threw"] = drawn["threw"];
   write_images(r, out_dir, output);
-  if (input.value("count_writes", false)) {
-    write_floats(out_dir / "writes.f32", triangles_per_pixel(width, height, triangles));
+  if (count_writes) {
+    write_floats(out_dir / "writes.f32", claims);
     output["writes"] = true;
   }
   return output;

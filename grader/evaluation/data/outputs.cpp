@@ -136,7 +136,7 @@ read_result read_output(const std::filesystem::path& dir, const test_spec& test,
     const size_t pixels = size_t(width) * size_t(height);
     if (!read_floats(dir / "color.f32", pixels * 3, files, img.color, r.error)) return r;
     if (!read_floats(dir / "depth.f32", pixels, files, img.depth, r.error)) return r;
-    if (test.input.value("count_writes", false) && !read_floats(dir / "writes.f32", pixels, files, img.writes, r.error))
+    if (test.input.value("count_writes", false) && !read_floats(dir / "writes.f32", pixels * 3, files, img.writes, r.error))
       return r;
     for (size_t p = 0; p < pixels; ++p) {
       float* c = &img.color[p * 3];

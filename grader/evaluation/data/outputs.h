@@ -20,7 +20,10 @@ struct image_data {
   int width = 0, height = 0;
   std::vector<float> color;   // width * height * 3, RGB 0..255, row 0 = top
   std::vector<float> depth;   // width * height (+inf where nothing was drawn)
-  std::vector<float> writes;  // width * height: how many triangles drew each pixel, when the input has "count_writes"
+  // When the input has "count_writes": width * height * 3, per pixel how many triangles claimed it
+  // (changed its colour or depth when drawn), the first and the second of them (their index in the
+  // test's list, -1: none); grader/drivers/scene_input.h.
+  std::vector<float> writes;
   // Pixels whose colour was NaN or infinite: read as -1000 (so that they count as wrong), and the
   // first of them, for the message.
   int non_finite = 0;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "evaluation/data/functions.h"
 #include "evaluation/metrics/shared_edges.h"
 
 namespace grader {
@@ -77,8 +78,12 @@ metric_outcome compare_coverage(const test_spec& test, const image_data& yours, 
   out.errors = r.missing + r.extra + r.wrong_colour + r.wrong_depth;
   std::optional<shared_edge_outcome> shared;
   if (check_depth && !geometry.on_shared_edge.empty()) {
+    // insideTriangle is an upstream task's: unless the test names that task, the reference's is linked.
+    const function_info* inside = find_function(test.assignment, "insideTriangle");
+    const bool reference_inside_test =
+        inside && std::find(test.tasks.begin(), test.tasks.end(), inside->task) == test.tasks.end();
     shared = check_shared_edges(geometry.on_shared_edge, yours, param(test.metric, "shared_edge_tolerance", 0.1),
-                                out.errors == 0, r);
+                                out.errors == 0, reference_inside_test, r);
     out.errors += shared->errors;
     out.details += shared->details;
   }

@@ -80,30 +80,58 @@ std::vector<unsigned char> shared_edge_pixels(const std::vector<screen_triangle>
   return state;
 }
 
+namespace {
+
+// "(12, 7) by triangles 3 and 17, (13, 7) by ...": at most `most` of them.
+std::string pixel_examples(const std::vector<size_t>& pixels, const image_data& yours, bool with_triangles,
+                           size_t most = 4) {
+  std::string out;
+  for (size_t i = 0; i < pixels.size() && i < most; ++i) {
+    const int x = int(pixels[i] % yours.width), y = int(pixels[i] / yours.width);
+    out += (i ? ", " : "") + fmt::format("({}, {})", x, y);
+    if (!with_triangles) continue;
+    const float* c = &yours.writes[yours.index(x, y) * 3];
+    out += fmt::format(" by triangles {} and {}", int(c[1]), int(c[2]));
+    if (c[0] > 2) out += fmt::format(" ({} in all)", int(c[0]));
+  }
+  if (pixels.size() > most) out += ", ...";
+  return out;
+}
+
+}  // namespace
+
 shared_edge_outcome check_shared_edges(const std::vector<unsigned char>& on_shared_edge, const image_data& yours,
-                                       double tolerance, bool rest_right, pixel_report& report) {
+                                       double tolerance, bool rest_right, bool reference_inside_test, pixel_report& report) {
   shared_edge_outcome out;
   const int w = yours.width, h = yours.height;
-  std::vector<size_t> dropped;
+  const bool counted = yours.writes.size() == size_t(w) * h * 3;
+  std::vector<size_t> dropped, doubled;  // y * w + x, +y up
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       if (!on_shared_edge[size_t(y) * w + x]) continue;
       ++out.pixels;
-      // Drawn by how many triangles: the driver's count, each triangle drawn alone (not the
-      // picture, which a rasterize_triangle could draw otherwise than the triangles one by one).
-      const float drawn = yours.writes.empty() ? (black(yours.rgb(x, y)) ? 0.0f : 1.0f) : yours.writes[yours.index(x, y)];
+      // Claimed by how many triangles: the driver's count, each triangle's draw compared with the
+      // buffers before it (not the picture alone, which shows only the last of them).
+      const float drawn = counted ? yours.writes[yours.index(x, y) * 3] : (black(yours.rgb(x, y)) ? 0.0f : 1.0f);
       if (!(drawn >= 1)) {
         dropped.push_back(size_t(y) * w + x);
       } else if (drawn >= 2) {
-        ++out.doubled;
+        doubled.push_back(size_t(y) * w + x);
       }
     }
   out.dropped = int(dropped.size());
+  out.doubled = int(doubled.size());
   const double allowed = tolerance * out.pixels;
   out.summary = fmt::format(
       "{} pixels on edges shared by two triangles (each must be drawn exactly once; up to {:.0f}% of them may be "
       "dropped, and up to {:.0f}% drawn twice): {} dropped, {} drawn twice",
       out.pixels, tolerance * 100, tolerance * 100, out.dropped, out.doubled);
+  // Whose inside test decided the ties: the submission's insideTriangle, or, when the test links
+  // the reference's, the rasterizer's own test of the pixels (nothing else decides a tie only).
+  const std::string whose = reference_inside_test
+                                ? "your rasterize_triangle's own inside test (this test links the reference's "
+                                  "insideTriangle, which follows the top-left rule)"
+                                : "your inside test";
   if (out.dropped > allowed) {
     out.errors += out.dropped;
     for (size_t p : dropped) {
@@ -111,20 +139,23 @@ shared_edge_outcome check_shared_edges(const std::vector<unsigned char>& on_shar
       report.status[p] = pixel_status::missing;
       ++report.missing;
     }
-    out.details += fmt::format("  pixels on shared edges dropped ({} of {})", out.dropped, out.pixels) +
-                   (rest_right ? ": your inside test is strict on every edge, so a pixel centre exactly on an edge "
-                                 "between two triangles is in neither; use the top-left rule, or >= on left and top "
-                                 "edges.\n"
-                               : ".\n");
+    out.details += fmt::format("  pixels on shared edges dropped ({} of {}), drawn by neither triangle, e.g. {}",
+                               out.dropped, out.pixels, pixel_examples(dropped, yours, false));
+    out.details += rest_right ? ": " + whose +
+                                    " is strict on every edge, so a pixel centre exactly on an edge between two "
+                                    "triangles is in neither; use the top-left rule, or >= on left and top edges.\n"
+                              : ".\n";
   }
   if (out.doubled > allowed) {
     out.errors += out.doubled;
     report.drawn_twice += out.doubled;
-    out.details += fmt::format("  pixels on shared edges drawn twice ({} of {})", out.doubled, out.pixels) +
-                   (rest_right ? ": your inside test includes every edge (>= 0), so a pixel centre exactly on an "
-                                 "edge between two triangles is in both; use the top-left rule, or > on right and "
-                                 "bottom edges.\n"
-                               : ".\n");
+    out.details += fmt::format("  pixels on shared edges drawn twice ({} of {}), e.g. {} (triangles numbered from 0 "
+                               "in the test's order)",
+                               out.doubled, out.pixels, pixel_examples(doubled, yours, counted));
+    out.details += rest_right ? ": " + whose +
+                                    " includes every edge (>= 0), so a pixel centre exactly on an edge between two "
+                                    "triangles is in both; use the top-left rule, or > on right and bottom edges.\n"
+                              : ".\n";
   }
   return out;
 }

@@ -5,10 +5,10 @@
 // sides), and near no other edge and inside no other triangle, is inside the mesh: a watertight
 // inside test covers it exactly once, whichever of the triangles it picks. The coverage metric
 // never counts such a pixel as a single pixel (it is ambiguous); with "shared_edge_tolerance" it
-// counts how many of them a submission dropped and drew twice (by how many triangles drew each
-// pixel, each triangle drawn alone by the driver: "count_writes"; without that count, a black
-// pixel is a dropped one), and charges them when either is more than that fraction of them: a few
-// rounding slips pass, an inside test that is strict, or inclusive, on every edge does not.
+// counts how many of them a submission dropped and drew twice (by how many triangles claimed each
+// pixel, measured by the driver: "count_writes"; without that count, a black pixel is a dropped
+// one), and charges them when either is more than that fraction of them: a few rounding slips
+// pass, an inside test that is strict, or inclusive, on every edge does not.
 
 #include <string>
 #include <vector>
@@ -31,8 +31,11 @@ struct shared_edge_outcome {
 };
 
 // Adds the charged pixels to `report` (dropped ones as missing); `tolerance` is a fraction of the
-// pixels; `rest_right`: every other pixel is right, so the feedback may say what the inside test does.
+// pixels; `rest_right`: every other pixel is right, so the feedback may say what the inside test
+// does; `reference_inside_test`: the test links the reference's insideTriangle, so a tie decided
+// wrong is the rasterizer's own doing and the feedback says so. The details name a few of the
+// charged pixels, and for each pixel drawn twice the triangles that drew it.
 shared_edge_outcome check_shared_edges(const std::vector<unsigned char>& on_shared_edge, const image_data& yours,
-                                       double tolerance, bool rest_right, pixel_report& report);
+                                       double tolerance, bool rest_right, bool reference_inside_test, pixel_report& report);
 
 }  // namespace grader
