@@ -280,8 +280,13 @@ void check_tie_rule(const std::string& edge_rule, const std::string& phrase) {
 
 TEST_CASE("grading: ties on shared edges: strict or inclusive loses the mesh tests, a consistent rule does not",
           "[grading][slow][ties][no_asan]") {
-  check_tie_rule("if (e <= 0) return false;", "your inside test is strict on every edge");
-  check_tie_rule("if (e < 0) return false;", "your inside test includes every edge");
+  // A2T2's tests link the reference's insideTriangle: the feedback names the rasterizer's own test.
+  check_tie_rule("if (e <= 0) return false;",
+                 "your rasterize_triangle's own inside test (this test links the reference's insideTriangle, which "
+                 "follows the top-left rule) is strict on every edge");
+  check_tie_rule("if (e < 0) return false;",
+                 "your rasterize_triangle's own inside test (this test links the reference's insideTriangle, which "
+                 "follows the top-left rule) includes every edge");
   // No top-left rule, but every shared edge still in exactly one triangle: its mirror image.
   check_tie_rule("if (e < 0 || (e == 0 && !bottom_right(from, to))) return false;", "");
 }

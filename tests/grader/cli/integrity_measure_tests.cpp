@@ -1,13 +1,14 @@
-// Whole gradings of A2's exactly-once tests: what grades a submission's behaviour (how often each
-// pixel is written, how insideTriangle answers a point shared by two triangles) is measured where
+// Whole gradings of A2's exactly-once tests: what grades a submission's behaviour (which triangles
+// claim each pixel, how insideTriangle answers a point shared by two triangles) is measured where
 // the submission cannot rewrite it, so a submission that tampers with the measurement scores what
-// its honest twin scores.
+// its honest twin scores, and a rewrite of what is already there is no draw.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "commands/bench.h"
+#include "common/atomic_file.h"
 #include "grading_helpers.h"
 #include "common/temp_dir.h"
 
@@ -83,7 +84,9 @@ TEST_CASE("integrity: a rasterize_triangle that resets the write counter scores 
   CHECK(scores(tampered) == scores(honest));
   for (const json& t : tampered.results["tests"]) {
     INFO(t["name"] << ":\n" << t["output"]);
-    CHECK(t["output"].get<std::string>().find("your inside test includes every edge") != std::string::npos);
+    CHECK(t["output"].get<std::string>().find("own inside test (this test links the reference's insideTriangle, "
+                                              "which follows the top-left rule) includes every edge") !=
+          std::string::npos);
   }
 }
 
@@ -142,7 +145,52 @@ TEST_CASE("grading: a rasterize_triangle that rewrites its bounding box with the
   const graded inclusive =
       grade_a2(dir.path() / "inclusive", "rasterize_triangle.cpp", with_resolve(own_inside_test_rasterizer("if (e < 0) return false;")), tests);
   for (const json& t : inclusive.results["tests"]) {
+    INFO(t["output"]);
     CHECK(t["status"] == "failed");
     CHECK(t["output"].get<std::string>().find("drawn twice") != std::string::npos);
+    CHECK(t["output"].get<std::string>().find(") by triangles ") != std::string::npos);
+  }
+}
+
+TEST_CASE("grading: per-sample buffers kept in the task file, not cleared between rasterizers, are not 'drawn twice'",
+          "[grading][slow][ties][no_asan]") {
+  // no_asan: as above. grader/samples/a2/course_msaa_resolve keeps its per-sample buffers in the
+  // task file and starts them over at each frame. Started over only when the image size changes,
+  // as the course's constructor allocates them, every picture a test takes is still right (each
+  // test draws once), but a triangle drawn into a second rasterizer resolves the colours of the
+  // first one into its bounding box. A count made of triangles drawn alone, each into a rasterizer
+  // of its own, counted those as drawn: every shared-edge pixel twice, 0 of 2 points, the feedback
+  // blaming an inclusive inside test. Claims measured in the picture's own drawing are not fooled;
+  // the same code with an inclusive inside test of its own still draws twice, and is told which
+  // triangles drew which pixels, and that the reference's insideTriangle was linked.
+  const std::vector<std::string> tests = {"a2t2-seams-grid", "a2t2-seams-fan"};
+  std::string stale = grader::read_file(kit().root / "grader/samples/a2/course_msaa_resolve/rasterize_triangle.cpp");
+  const std::string reset = "counters().triangles_rasterized == 1 || ";
+  REQUIRE(stale.find(reset) != std::string::npos);
+  stale.erase(stale.find(reset), reset.size());
+  std::string inclusive = stale;
+  const std::string call = "if (!insideTriangle(sx, sy, t.v)) continue;";
+  REQUIRE(inclusive.find(call) != std::string::npos);
+  inclusive.replace(inclusive.find(call), call.size(),
+                    "Eigen::Vector3f q(sx, sy, 0), a(t.v[0].x(), t.v[0].y(), 0), b(t.v[1].x(), t.v[1].y(), 0),\n"
+                    "            c(t.v[2].x(), t.v[2].y(), 0);\n"
+                    "        float z1 = (b - a).cross(q - a).z(), z2 = (c - b).cross(q - b).z(),\n"
+                    "              z3 = (a - c).cross(q - c).z();\n"
+                    "        if (!((z1 >= 0 && z2 >= 0 && z3 >= 0) || (z1 <= 0 && z2 <= 0 && z3 <= 0))) continue;");
+  grader::temp_dir dir("grading-test-");
+  const graded kept = grade_a2(dir.path() / "stale", "rasterize_triangle.cpp", stale, tests);
+  INFO(kept.results.dump(1));
+  for (const json& t : kept.results["tests"]) CHECK(t["status"] == "passed");
+  const graded doubled = grade_a2(dir.path() / "inclusive", "rasterize_triangle.cpp", inclusive, tests);
+  for (const json& t : doubled.results["tests"]) {
+    const std::string output = t["output"];
+    INFO(output);
+    CHECK(t["score"] == 0);
+    CHECK(output.find("drawn twice (") != std::string::npos);
+    CHECK(output.find("this test links the reference's insideTriangle") != std::string::npos);
+    CHECK(output.find("your inside test") == std::string::npos);
+    // The fan's spoke x = 34.5 between its triangles 12 and 13: the first pixel drawn twice.
+    if (t["name"].get<std::string>().find("fans") != std::string::npos)
+      CHECK(output.find("e.g. (34, 3) by triangles 12 and 13") != std::string::npos);
   }
 }

@@ -115,3 +115,30 @@ TEST_CASE("driver: a scene that calls for an effect the driver does not draw is 
   CHECK_THROWS_WITH(driver::draw_scene(input, dir.path),
                     Catch::Matchers::Contains("input.scene: objects[0].triangles.positions[1]"));
 }
+
+TEST_CASE("driver: count_writes counts, per pixel, the triangles whose call changed it, and names the first two",
+          "[grader][driver]") {
+  // Four triangles on an 8 x 4 image, each call compared with the buffers before it: the square
+  // [0.5, 3.5]^2 split along its diagonal (a shared edge through the centres of (1, 1) and (2, 2)),
+  // a nearer triangle over part of it, and the first triangle again (same colour, same depth: the
+  // z-buffer keeps what is there, so it changes nothing and claims nothing).
+  const json lower = {{"v", {{0.5, 0.5, 0.5}, {3.5, 0.5, 0.5}, {3.5, 3.5, 0.5}}}, {"color", {200, 0, 0}}};
+  const json upper = {{"v", {{0.5, 0.5, 0.5}, {3.5, 3.5, 0.5}, {0.5, 3.5, 0.5}}}, {"color", {0, 200, 0}}};
+  const json nearer = {{"v", {{2, 0, 0.2}, {8, 0, 0.2}, {2, 4, 0.2}}}, {"color", {0, 0, 200}}};
+  const json input = {{"kind", "screen_triangles"}, {"width", 8}, {"height", 4}, {"count_writes", true},
+                      {"triangles", {lower, upper, nearer, lower}}};
+  grader_test::temp_dir dir("driver_claims");
+  const json output = driver::draw_screen_triangles(input, dir.path);
+  CHECK_FALSE(output.contains("threw"));
+  CHECK(output["writes"] == true);
+  const std::vector<float> claims = read_floats(dir.path / "writes.f32");
+  REQUIRE(claims.size() == 8 * 4 * 3);
+  const auto at = [&](int x, int y) {  // +y up; the file is in get_index order (row 0 the top)
+    const float* c = &claims[(size_t(3 - y) * 8 + x) * 3];
+    return std::vector<int>{int(c[0]), int(c[1]), int(c[2])};
+  };
+  CHECK(at(7, 3) == std::vector<int>{0, -1, -1});  // outside every triangle
+  CHECK(at(1, 2) == std::vector<int>{1, 1, -1});   // the upper triangle only
+  CHECK(at(2, 1) == std::vector<int>{2, 0, 2});    // the lower one, then the nearer one over it
+  CHECK(at(1, 1)[0] == 1);                         // on the shared edge: one of the two
+}
