@@ -142,7 +142,7 @@ bool read_image_output(const std::filesystem::path& dir, const test_spec& test, 
   const size_t pixels = size_t(width) * size_t(height);
   if (!read_floats(dir / "color.f32", pixels * 3, files, img.color, error)) return false;
   if (!read_floats(dir / "depth.f32", pixels, files, img.depth, error)) return false;
-  if (test.input.value("count_writes", false) && !read_floats(dir / "writes.f32", pixels, files, img.writes, error))
+  if (test.input.value("count_writes", false) && !read_floats(dir / "writes.f32", pixels * 3, files, img.writes, error))
     return false;
   mark_non_finite(img);
   out.image = std::move(img);
