@@ -53,6 +53,14 @@ const char* const kTransposed =
 const char* const kClockwise =
     "This is what a one-sided inside test gives: clockwise triangles are rejected. A point is inside when the three "
     "edge tests have the same sign, all positive (counter-clockwise) or all negative (clockwise).";
+const char* const kTiesInclusive =
+    "Your inside test counts a point exactly on an edge as inside (>= 0 on every edge), so a point on an edge "
+    "that two triangles share is inside both. That is consistent, and the lectures teach no tie rule; the "
+    "top-left rule (docs/students/conventions.md) gives such a point to exactly one of the two triangles.";
+const char* const kTiesStrict =
+    "Your inside test counts a point exactly on an edge as outside (> 0 on every edge), so a point on an edge "
+    "that two triangles share is inside neither. That is consistent, and the lectures teach no tie rule; the "
+    "top-left rule (docs/students/conventions.md) gives such a point to exactly one of the two triangles.";
 const char* const kHalfPixel =
     "This is what sampling at the pixel corner (x, y) instead of its centre (x + 0.5, y + 0.5) gives: the "
     "triangles move by half a pixel. Sample at the centre, and do not truncate the sample position to int.";
@@ -211,6 +219,47 @@ std::vector<std::pair<const char*, const char*>> projection_messages() {
           {"opengl_projection", kOpenGLProjection}};
 }
 
+// Whether (x, y) is inside the triangle by the three edge functions in double, ties (a zero edge
+// function) inside (inclusive) or outside; a triangle of zero area contains nothing when strict.
+bool inside_with_ties(double x, double y, const json& v, bool inclusive) {
+  double e[3];
+  for (int i = 0; i < 3; ++i) {
+    const json &a = v[i], &b = v[(i + 1) % 3];
+    const double ax = a[0], ay = a[1], bx = b[0], by = b[1];
+    e[i] = (bx - ax) * (y - ay) - (by - ay) * (x - ax);
+  }
+  if (inclusive) return (e[0] >= 0 && e[1] >= 0 && e[2] >= 0) || (e[0] <= 0 && e[1] <= 0 && e[2] <= 0);
+  return (e[0] > 0 && e[1] > 0 && e[2] > 0) || (e[0] < 0 && e[1] < 0 && e[2] < 0);
+}
+
+// A tie test (the top-left convention): the answers of a consistent inclusive or strict inside test.
+void add_tie_mistakes(const test_spec& t, const function_info& f, std::vector<mistake_model>& out) {
+  if (t.convention != "top-left" || (f.name != "count_inside" && f.name != "insideTriangle")) return;
+  out.push_back({"ties_inclusive", kTiesInclusive, nullptr});
+  out.push_back({"ties_strict", kTiesStrict, nullptr});
+}
+
+// The output of a tie model: each call answered by inside_with_ties.
+driver_output tie_model_output(const mistake_model& model, const test_spec& test) {
+  const bool inclusive = model.id == "ties_inclusive";
+  const bool counting = test.input.value("function", "") == "count_inside";
+  json results = json::array();
+  for (size_t i = 0; i < call_count(test.input); ++i) {
+    const json& a = call_args(test.input, i);
+    const double x = a[0], y = a[1];
+    if (!counting) {
+      results.push_back(json{{"value", inside_with_ties(x, y, a[2], inclusive)}});
+      continue;
+    }
+    int n = 0;
+    for (const json& tri : a[2]) n += inside_with_ties(x, y, tri, inclusive);
+    results.push_back(json{{"value", n}});
+  }
+  driver_output out;
+  out.doc = json{{"kind", "call"}, {"results", results}};
+  return out;
+}
+
 void add_call_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   const function_info* f = find_function(t.assignment, t.input.value("function", ""));
   if (!f) return;
@@ -223,6 +272,7 @@ void add_call_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   }
   if (f->name == "insideTriangle" || f->name == "count_inside" || f->name == "point_in_triangle")
     add_clockwise_call_mistake(t, *f, out);
+  add_tie_mistakes(t, *f, out);
 }
 
 void add_screen_triangle_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
@@ -381,6 +431,7 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
                                           const driver_output& expected) {
   if (!model.input.is_null()) return std::nullopt;
   const std::string kind = test.input.value("kind", "");
+  if (kind == "call" && (model.id == "ties_inclusive" || model.id == "ties_strict")) return tie_model_output(model, test);
   driver_output out;
   if (kind == "call" && (model.id == "positive_near_far" || model.id == "degrees_as_radians" ||
                          driver::is_projection_mistake(model.id))) {
