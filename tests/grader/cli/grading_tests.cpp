@@ -150,6 +150,7 @@ namespace {
 // "keep", and the mistake the feedback names ("naming `depth_reversed`").
 struct promise {
   bool loses_nothing = false;
+  bool full_marks = false;  // "... and keep full marks": what it loses carries no points
   std::set<std::string> lost;
   std::string mistake;
 };
@@ -160,6 +161,7 @@ promise read_promise(const fs::path& readme, const std::vector<std::string>& ids
   promise p;
   const size_t start = text.find("It should lose");
   REQUIRE(start != std::string::npos);
+  p.full_marks = text.find("keep full marks", start) != std::string::npos;
   if (text.compare(start, 22, "It should lose no test") == 0) {
     p.loses_nothing = true;
     return p;
@@ -235,9 +237,8 @@ TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][
           if (tag.get<std::string>().rfind("mistake:", 0) == 0) CHECK(tag == "mistake:" + p.mistake);
         }
       }
-      if (p.loses_nothing) {
-        CHECK(g.results["score"].get<double>() == Approx(max_score(g.results)));
-      } else {
+      if (p.loses_nothing || p.full_marks) CHECK(g.results["score"].get<double>() == Approx(max_score(g.results)));
+      if (!p.loses_nothing) {
         INFO("the mistake " << p.mistake);
         CHECK(!p.mistake.empty());
       }
