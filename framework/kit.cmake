@@ -177,6 +177,12 @@ function(kit_grader_manifest file)
   kit_manifest_json_list(student_api_json "${KIT_ROOT}/framework/course" "${KIT_STUDENT_API_WALL}")
   kit_manifest_json_list(engine_json "${KIT_ROOT}/framework/exact" "${KIT_ROOT}/framework/scene"
                          "${KIT_ROOT}/framework/app" "${KIT_ROOT}/framework/pipeline")
+  # The engine's libraries, folder by folder: what a task file must not call (the grader reads
+  # their symbols, grader/grading/engine_calls.h).
+  set(engine_libraries_json "[{\"folder\": \"framework/exact\", \"archive\": \"$<TARGET_FILE:kit_exact>\"},
+    {\"folder\": \"framework/scene\", \"archive\": \"$<TARGET_FILE:kit_scene>\"},
+    {\"folder\": \"framework/app\", \"archive\": \"$<TARGET_FILE:kit_app>\"},
+    {\"folder\": \"framework/pipeline\", \"archive\": \"$<TARGET_FILE:kit_effects>\"}]")
   if(KIT_SANITIZE)
     set(sanitize true)
   else()
@@ -236,6 +242,7 @@ function(kit_grader_manifest file)
   \"libraries\": ${libraries_json},
   \"student_api_dirs\": ${student_api_json},
   \"engine_include_dirs\": ${engine_json},
+  \"engine_libraries\": ${engine_libraries_json},
   \"sanitize\": ${sanitize},
   \"has_reference\": ${has_reference},
   \"assignments\": {

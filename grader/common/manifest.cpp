@@ -88,6 +88,9 @@ manifest load_manifest(const fs::path& file) {
   m.libraries = field<std::vector<std::string>>(json, "libraries", file);
   m.student_api_dirs = paths(field<std::vector<std::string>>(json, "student_api_dirs", file));
   m.engine_include_dirs = paths(field<std::vector<std::string>>(json, "engine_include_dirs", file));
+  for (const auto& library : field<nlohmann::json>(json, "engine_libraries", file)) {
+    m.engine_libraries.push_back({field<std::string>(library, "folder", file), field<std::string>(library, "archive", file)});
+  }
   m.sanitize = json.value("sanitize", false);
   m.has_reference = json.value("has_reference", true);
   const nlohmann::json assignments = field<nlohmann::json>(json, "assignments", file);

@@ -26,6 +26,12 @@ struct assignment_info {
   bool fills_triangles = false;                     // else framework/course/fill_not_linked.cpp is linked
 };
 
+// An engine library: its folder ("framework/exact", relative to the repository) and its archive.
+struct engine_library {
+  std::string folder;
+  std::filesystem::path archive;
+};
+
 struct manifest {
   std::filesystem::path file;  // where it was read from
   std::filesystem::path root;  // the repository
@@ -43,6 +49,9 @@ struct manifest {
   // The framework's other header folders (exact/, scene/, app/, pipeline/): for trusted compiles
   // (the drivers) only.
   std::vector<std::filesystem::path> engine_include_dirs;
+  // The engine's libraries (kit_exact, kit_scene, kit_app, kit_effects), in that order: what a
+  // task file must not call (grading/engine_calls.h).
+  std::vector<engine_library> engine_libraries;
   bool sanitize = false;
   // false in the student kit (grader export-kit): no reference/, no hidden tests; the expected
   // outputs of the public tests are shipped in grader/expected/ instead.

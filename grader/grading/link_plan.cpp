@@ -55,6 +55,18 @@ void add_siblings(variant& v, const grading_context& context, const student_buil
   }
 }
 
+// A variant that would link a student file calling into the engine (engine_calls.h) is not
+// linked: its tests earn nothing, saying which names.
+void refuse_engine_calls(variant& v, const student_build& build) {
+  std::vector<std::string> linked = v.files;
+  for (const auto& [file, own] : v.own_siblings)
+    if (own) linked.push_back(file);
+  for (const std::string& file : linked) {
+    const auto uses = build.engine_uses.find(file);
+    if (uses != build.engine_uses.end()) v.unlinkable += engine_calls_text(file, uses->second);
+  }
+}
+
 // The objects a variant's driver links: the driver's, the kit's upstream ones, and per task file
 // the student's, the stub's or the reference's.
 std::vector<fs::path> link_inputs(const variant& v, const grading_context& context, const student_build& build) {
@@ -101,6 +113,7 @@ link_plan plan_variants(const grading_context& context, const student_build& bui
     } else if (v.compiled) {
       add_siblings(v, context, build);
     }
+    if (v.compiled && v.unlinkable.empty()) refuse_engine_calls(v, build);
     plan.variant_of[t.student_files] = plan.variants.size();
     plan.variants.push_back(std::move(v));
   }

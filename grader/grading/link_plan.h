@@ -8,7 +8,9 @@
 // binding: a call, a weak declaration, an asm reference, a weak copy of the function (symbols.h).
 // So calling the reference's rasterize_triangle_msaa from rasterize_triangle earns nothing. A
 // student file whose symbol table could not be read in full is not linked at all: its variant's
-// tests fail, saying why. The student kit links the student's files for every task.
+// tests fail, saying why. Nor is one that calls into the engine (engine_calls.h): its variant's
+// tests earn nothing, saying which names it used. The student kit links the student's files for
+// every task.
 
 #include <filesystem>
 #include <map>
@@ -26,7 +28,7 @@ struct variant {
   std::vector<std::string> files;            // named by its tests: the student's
   std::map<std::string, bool> own_siblings;  // other task files from the submission (true) or the stub (false)
   std::string note;                          // why, for the feedback
-  std::string unlinkable;                    // why it was not linked (a symbol table that could not be read)
+  std::string unlinkable;                    // why it was not linked (a symbol table that could not be read, a call into the engine)
   std::filesystem::path binary;
   build_step linked;
   bool compiled = true;

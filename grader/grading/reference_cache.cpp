@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bump when the layout or the way things are built changes: old entries are then ignored.
-constexpr const char* cache_format = "grader reference cache 5";
+constexpr const char* cache_format = "grader reference cache 6";
 
 // The header folders a submission's compile sees, in include order, by folder name: the
 // assignment's and its upstream ones' (a2, a1), then the student API's (course, the wall).
@@ -113,7 +113,7 @@ nlohmann::json describe(const reference_build& b, const fs::path& dir) {
   return {{"format", cache_format}, {"assignment", b.assignment},  {"hash", b.hash},
           {"tasks", tasks},         {"symbols", b.task_symbols},   {"stubs", stubs},
           {"common", common},       {"driver", b.driver.string()}, {"include_subdirs", b.headers.include_subdirs},
-          {"pchs", pchs},           {"files", file_hashes(dir, build_files(b))}};
+          {"pchs", pchs},           {"engine", b.engine},          {"files", file_hashes(dir, build_files(b))}};
 }
 
 // Paths recorded relative to the entry, so the folder can be renamed into place.
@@ -127,6 +127,7 @@ reference_build load(const fs::path& dir, const nlohmann::json& j, bool sanitize
   b.task_symbols = j.at("symbols").get<std::map<std::string, std::set<std::string>>>();
   for (const auto& [file, object] : j.at("stubs").items()) b.stub_objects[file] = dir / object.get<std::string>();
   b.driver = dir / j.at("driver").get<std::string>();
+  b.engine = j.at("engine").get<engine_symbols>();
   b.headers.dir = dir / "kit";
   b.headers.include_subdirs = j.at("include_subdirs").get<std::vector<std::string>>();
   for (const auto& p : j.at("pchs"))
@@ -270,6 +271,11 @@ void build_into(const fs::path& dir, reference_build& b, const manifest& kit, co
   parallel_for(jobs_list.size(), jobs, [&](size_t i) {
     steps[i] = compile_trusted(tools, b.headers, jobs_list[i].source, jobs_list[i].includes, dir / jobs_list[i].object);
   });
+  try {
+    b.engine = read_engine_symbols(kit, tools, b.headers, dir / "probes", jobs, box);
+  } catch (const std::exception& e) {
+    throw grader_fault(e.what());
+  }
   for (size_t i = 0; i < jobs_list.size(); ++i) {
     if (!steps[i].ok) {
       throw grader_fault("the grader's own source " + jobs_list[i].source.string() + " does not compile:\n" +
@@ -278,11 +284,20 @@ void build_into(const fs::path& dir, reference_build& b, const manifest& kit, co
     const std::string& key = jobs_list[i].key;
     if (key.empty()) {
       b.common_objects.push_back(jobs_list[i].object);
-    } else if (key.rfind("stub:", 0) == 0) {
+      continue;
+    }
+    // The reference and the stubs are written within the student API, as a student's file is.
+    const object_symbols symbols = read_symbols(dir / jobs_list[i].object, box);
+    const std::vector<engine_call> calls = engine_calls(symbols, b.engine);
+    if (!calls.empty()) {
+      throw grader_fault("the grader's own source " + jobs_list[i].source.string() + " calls into the engine: " +
+                         engine_calls_text(jobs_list[i].source.filename().string(), calls));
+    }
+    if (key.rfind("stub:", 0) == 0) {
       b.stub_objects[key.substr(5)] = jobs_list[i].object;
     } else {
       b.task_objects[key] = jobs_list[i].object;
-      b.task_symbols[key] = read_symbols(dir / jobs_list[i].object, box).defined;
+      b.task_symbols[key] = symbols.defined;
     }
   }
   if (!kit.has_reference) return;  // the student kit: no reference driver
@@ -315,6 +330,7 @@ std::string reference_hash(const manifest& kit, const std::string& assignment) {
       h.add(task.file).add_file(kit.stub(assignment, task.file));
   }
   h.add_file(kit.framework_archive);
+  for (const engine_library& library : kit.engine_libraries) h.add(library.folder).add_file(library.archive);
   return h.hex();
 }
 

@@ -1,12 +1,14 @@
 #pragma once
 
 // The reference side, built once and cached under <build>/grader-cache/<a>/<hash>/, where the
-// hash covers reference/, framework/ (and its built archive), grader/drivers/, the assignments'
+// hash covers reference/, framework/ (and its built archives), grader/drivers/, the assignments'
 // headers and the manifest:
 //   kit/        the headers a task file may include, and the precompiled header
 //   obj/        the reference's object of every task file the assignment links, the driver's
 //               objects, and the untouched stubs' objects (obj/stubs/)
 //   bin/driver  the driver linked with every reference task file
+//   probes/     the probes of the engine's and the course's headers (engine_calls.h); the
+//               engine's names themselves are in build.json
 //   runs/<h>/   the reference driver's outputs for one input (a test's, or a mistake model's),
 //               content-addressed by a hash of that input, so a new or changed test file only
 //               adds a run
@@ -23,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "engine_calls.h"
 #include "toolchain/compile.h"
 #include "common/manifest.h"
 #include "sandbox/sandbox.h"
@@ -39,6 +42,7 @@ struct reference_build {
   std::map<std::string, std::filesystem::path> stub_objects;  // "<task file>" -> the untouched stub's object
   std::vector<std::filesystem::path> common_objects;          // the driver's (and fill_not_linked's)
   std::filesystem::path driver;                               // linked with every reference task file
+  engine_symbols engine;                                      // what a task file must not call (engine_calls.h)
   bool sanitize = false;
   // The student kit (no reference): the expected outputs shipped with it, grader/expected/<a>/
   // (<test id>/<run_key>/, written by grader export-kit); the build then holds only the headers

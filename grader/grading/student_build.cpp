@@ -42,7 +42,6 @@ std::vector<size_t> largest_first(const std::vector<std::string>& files, const f
 
 // Each compile gets its own writable folder: one file's compile cannot touch another's object.
 void compile_own_files(student_build& b, const grading_context& context, const fs::path& staging, int jobs) {
-  const bool in_kit = !context.kit->has_reference;
   const std::vector<std::string> files = needed_files(context);
   std::vector<build_step> compiled(files.size());
   std::vector<object_symbols> symbols(files.size());
@@ -53,7 +52,7 @@ void compile_own_files(student_build& b, const grading_context& context, const f
     const fs::path dir = b.objects / files[i];
     make_folder(dir);
     compiled[i] = compile_student(context.tools, context.reference.headers, staging, files[i], dir, *context.box);
-    if (!compiled[i].ok || in_kit) return;  // the kit links the student's files for every task
+    if (!compiled[i].ok) return;
     try {
       symbols[i] = read_symbols(b.object(files[i]), *context.box);
     } catch (const std::exception& e) {
@@ -61,6 +60,8 @@ void compile_own_files(student_build& b, const grading_context& context, const f
     }
   });
   for (size_t i = 0; i < files.size(); ++i) {
+    std::vector<engine_call> calls = engine_calls(symbols[i], context.reference.engine);
+    if (!calls.empty()) b.engine_uses[files[i]] = std::move(calls);
     b.compiled[files[i]] = std::move(compiled[i]);
     b.symbols[files[i]] = std::move(symbols[i]);
     if (!unread[i].empty()) b.symbols_unread[files[i]] = unread[i];
@@ -70,6 +71,7 @@ void compile_own_files(student_build& b, const grading_context& context, const f
 void log_own_files(student_build& b, std::string& log) {
   for (const auto& [file, why] : b.symbols_unread)
     log += "The grader could not read the symbol table of " + file + ": " + why + "\n";
+  for (const auto& [file, calls] : b.engine_uses) log += engine_calls_text(file, calls);
   for (const auto& [file, step] : b.compiled) {
     if (!step.ok) {
       b.ok = false;

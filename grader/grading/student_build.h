@@ -3,13 +3,15 @@
 // The student's objects, compiled in the sandbox: the task files some test takes from the
 // submission (all of them when a build test asks whether the whole submission builds, and in the
 // student kit, which has no reference to link for the tasks a test does not name), with their
-// symbol tables; in the kit, also the student's own files of the upstream assignments.
+// symbol tables and the engine names each calls (engine_calls.h); in the kit, also the student's
+// own files of the upstream assignments.
 
 #include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "engine_calls.h"
 #include "grading_context.h"
 #include "toolchain/compile.h"
 #include "toolchain/symbols.h"
@@ -29,6 +31,7 @@ struct student_build {
   std::map<std::string, build_step> compiled;         // by task file: each one some test takes
   std::map<std::string, object_symbols> symbols;      // by task file (empty when not read)
   std::map<std::string, std::string> symbols_unread;  // by task file: why its symbols could not be read
+  std::map<std::string, std::vector<engine_call>> engine_uses;  // by task file: the engine names it calls, when any
   std::vector<upstream_object> upstream;              // the kit's only
   // In the kit: the task files a variant links that the student's tests do not name, when one of
   // them does not compile (every test then fails, saying so).

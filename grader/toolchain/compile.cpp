@@ -168,8 +168,9 @@ build_step compile_student(const toolchain& tools, const kit_headers& headers, c
 }
 
 build_step compile_trusted(const toolchain& tools, const kit_headers& headers, const fs::path& source,
-                           const std::vector<fs::path>& extra_includes, const fs::path& object) {
-  std::vector<std::string> args;
+                           const std::vector<fs::path>& extra_includes, const fs::path& object,
+                           const std::vector<std::string>& extra_flags) {
+  std::vector<std::string> args = extra_flags;
   for (const fs::path& dir : extra_includes) args.push_back("-I" + dir.string());
   const std::vector<std::string> includes =
       include_flags(headers, headers.dir.string(), pch_for(headers.pchs, source));

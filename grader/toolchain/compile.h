@@ -46,10 +46,11 @@ struct build_step {
 build_step compile_student(const toolchain& tools, const kit_headers& headers, const std::filesystem::path& staging,
                            const std::string& file, const std::filesystem::path& object_dir, const sandbox& box);
 
-// A trusted source (reference, driver) with the kit's headers plus extra include folders.
+// A trusted source (reference, driver) with the kit's headers plus extra include folders, and
+// flags after the kit's.
 build_step compile_trusted(const toolchain& tools, const kit_headers& headers, const std::filesystem::path& source,
                            const std::vector<std::filesystem::path>& extra_includes,
-                           const std::filesystem::path& object);
+                           const std::filesystem::path& object, const std::vector<std::string>& extra_flags = {});
 
 // The precompiled header of kit_headers (trusted).
 build_step compile_pch(const toolchain& tools, const kit_headers& headers, const std::filesystem::path& header);

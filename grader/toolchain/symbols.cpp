@@ -67,9 +67,10 @@ object_symbols read_symbols(const std::filesystem::path& object, const sandbox& 
     if (name.empty()) continue;
     symbols.named.insert(name);
     if (name.find('@') != std::string::npos) symbols.named.insert(name.substr(0, name.find('@')));
-    if (bind == "GLOBAL" && section.find_first_not_of("0123456789") == std::string::npos && type != "IFUNC") {
-      symbols.defined.insert(name);
-    }
+    const bool in_section = section.find_first_not_of("0123456789") == std::string::npos;
+    if (bind == "GLOBAL" && in_section && type != "IFUNC") symbols.defined.insert(name);
+    if (bind == "WEAK" && in_section) symbols.weak.insert(name);
+    if (section == "UND") symbols.undefined.insert(name);
   }
   if (listed != expected) {
     throw std::runtime_error("readelf listed " + std::to_string(listed) + " symbols of the " +
