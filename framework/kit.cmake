@@ -178,11 +178,14 @@ function(kit_grader_manifest file)
   kit_manifest_json_list(engine_json "${KIT_ROOT}/framework/exact" "${KIT_ROOT}/framework/scene"
                          "${KIT_ROOT}/framework/app" "${KIT_ROOT}/framework/pipeline")
   # The engine's libraries, folder by folder: what a task file must not call (the grader reads
-  # their symbols, grader/grading/engine_calls.h).
+  # their symbols, and probes their headers for inline functions: grader/toolchain/engine_calls.h).
+  # The pipeline's folder is probed only, with no archive: its library (kit_effects, a minute to
+  # compile, built for the tools and tests) is linked by no driver, so a call of its out-of-line
+  # functions cannot link anyway.
   set(engine_libraries_json "[{\"folder\": \"framework/exact\", \"archive\": \"$<TARGET_FILE:kit_exact>\"},
     {\"folder\": \"framework/scene\", \"archive\": \"$<TARGET_FILE:kit_scene>\"},
     {\"folder\": \"framework/app\", \"archive\": \"$<TARGET_FILE:kit_app>\"},
-    {\"folder\": \"framework/pipeline\", \"archive\": \"$<TARGET_FILE:kit_effects>\"}]")
+    {\"folder\": \"framework/pipeline\", \"archive\": \"\"}]")
   if(KIT_SANITIZE)
     set(sanitize true)
   else()

@@ -29,7 +29,7 @@ struct assignment_info {
 // An engine library: its folder ("framework/exact", relative to the repository) and its archive.
 struct engine_library {
   std::string folder;
-  std::filesystem::path archive;
+  std::filesystem::path archive;  // empty: its headers are probed, no archive is read
 };
 
 struct manifest {
@@ -50,7 +50,7 @@ struct manifest {
   // (the drivers) only.
   std::vector<std::filesystem::path> engine_include_dirs;
   // The engine's libraries (kit_exact, kit_scene, kit_app, kit_effects), in that order: what a
-  // task file must not call (grading/engine_calls.h).
+  // task file must not call (toolchain/engine_calls.h).
   std::vector<engine_library> engine_libraries;
   bool sanitize = false;
   // false in the student kit (grader export-kit): no reference/, no hidden tests; the expected

@@ -2,7 +2,6 @@
 # side built once and cached, the student's compile, the link plan, the sandboxed runs and the
 # trusted evaluation, into results (results/).
 add_library(grader_grading STATIC
-  engine_calls.cpp
   grade.cpp
   grading_context.cpp
   intake.cpp

@@ -330,7 +330,10 @@ std::string reference_hash(const manifest& kit, const std::string& assignment) {
       h.add(task.file).add_file(kit.stub(assignment, task.file));
   }
   h.add_file(kit.framework_archive);
-  for (const engine_library& library : kit.engine_libraries) h.add(library.folder).add_file(library.archive);
+  for (const engine_library& library : kit.engine_libraries) {
+    h.add(library.folder);
+    if (!library.archive.empty()) h.add_file(library.archive);
+  }
   return h.hex();
 }
 

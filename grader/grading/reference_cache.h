@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "engine_calls.h"
+#include "toolchain/engine_calls.h"
 #include "toolchain/compile.h"
 #include "common/manifest.h"
 #include "sandbox/sandbox.h"

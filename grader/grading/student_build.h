@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "engine_calls.h"
+#include "toolchain/engine_calls.h"
 #include "grading_context.h"
 #include "toolchain/compile.h"
 #include "toolchain/symbols.h"

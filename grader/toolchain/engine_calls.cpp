@@ -1,4 +1,4 @@
-#include "engine_calls.h"
+#include "toolchain/engine_calls.h"
 
 #include <cxxabi.h>
 
@@ -93,7 +93,7 @@ engine_symbols read_engine_symbols(const manifest& kit, const toolchain& tools, 
           compile_trusted(tools, headers, source, kit.engine_include_dirs, object, {"-O0", "-fkeep-inline-functions"});
       if (!step.ok) throw std::runtime_error("the probe of " + folders[k].string() + "'s headers does not compile:\n" + step.log);
       probed[k] = read_symbols(object, box);
-      archived[k] = read_symbols(archives[k], box);
+      if (!archives[k].empty()) archived[k] = read_symbols(archives[k], box);  // the pipeline's: none
     } catch (const std::exception& e) {
       failed[k] = e.what();
     }
