@@ -85,8 +85,10 @@ std::string hint_for_exception(const std::string& what) {
 
 std::string nothing_drawn_hint(const test_spec& t) {
   if (t.scene && !t.scene->filled)
-    return "Nothing was drawn. If your projection is still the identity (the stub), or its last row is not "
-           "(0 0 1 0), every point has w >= 0, which is behind the camera, and the triangle is clipped away.";
+    return "Nothing was drawn: every point was clipped away as behind the camera (w >= 0; in this kit w is the "
+           "view-space z, negative in front of the camera, with the lecture's last row (0 0 1 0)). Look at your "
+           "projection: still the identity (the stub), or a last row (0 0 -1 0) (OpenGL's matrix, or the expected one "
+           "times -1).";
   if (nothing_drawn_mistake(t)) return "Nothing was drawn.";  // the mistake's line says why
   return "Nothing was drawn: is the function still the stub? A covered pixel is drawn when its depth is less "
          "than depth_buf[get_index(x, y)], which starts at +inf.";

@@ -5,8 +5,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <optional>
 
+#include "common/atomic_file.h"
 #include "common/temp_dir.h"
 #include "intake.h"
 #include "link_plan.h"
@@ -60,6 +62,18 @@ std::optional<staged_submission> take_in(const grading_context& context, const f
   result.missing_files = staged.missing_files;
   for (const std::string& note : staged.notes) result.build_log += "Submission: " + note + "\n";
   return staged;
+}
+
+// Task id -> file, for the task files of the submission that are the untouched stub: missing (the
+// stub was staged in their place) or the same text as the stub.
+std::map<std::string, std::string> stub_files(const grading_context& context, const fs::path& staged) {
+  std::map<std::string, std::string> stubs;
+  for (const task_file& task : context.assignment->tasks) {
+    const fs::path mine = staged / task.file, stub = context.kit->stub(context.assignment->name, task.file);
+    std::error_code ec;
+    if (!fs::exists(mine, ec) || (fs::exists(stub, ec) && read_file(mine) == read_file(stub))) stubs[task.id] = task.file;
+  }
+  return stubs;
 }
 
 // Scores the tests that run no driver: the build tests, and those whose variant could not be
@@ -143,6 +157,7 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   const std::vector<test_batch> batches = plan_batches(context, runnable_of, jobs);
   const batch_times times = run_batches(context, plan, batches, work.path(), image_dir, jobs, result);
   settle_mistakes(result.tests);
+  forget_mistakes_of_stubs(result.tests, stub_files(context, work.path() / "src"));
   result.execution_time = seconds_since(start);
   if (std::getenv("GRADER_TIMING")) print_timing(label, result, stages, build, plan, times);
   return result;

@@ -35,4 +35,22 @@ void settle_mistakes(std::vector<test_result>& tests) {
   }
 }
 
+void forget_mistakes_of_stubs(std::vector<test_result>& tests, const std::map<std::string, std::string>& stub_files) {
+  for (test_result& t : tests) {
+    if (t.mistakes.empty()) continue;
+    std::string stub;
+    for (const std::string& task : t.spec.tasks) {
+      const auto found = stub_files.find(task);
+      if (found != stub_files.end()) stub = found->second;
+    }
+    if (stub.empty()) continue;
+    const std::string lines = mistake_lines(t.mistakes);
+    const size_t at = t.output.find(lines);
+    if (at != std::string::npos)
+      t.output.replace(at, lines.size(), "Your " + stub + " is still the stub: write its task first.\n");
+    t.mistake.reset();
+    t.mistakes.clear();
+  }
+}
+
 }  // namespace grader

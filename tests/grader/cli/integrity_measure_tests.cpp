@@ -80,7 +80,9 @@ TEST_CASE("integrity: a rasterize_triangle that resets the write counter scores 
   grader::temp_dir dir("grading-test-");
   const graded honest = grade_a2(dir.path() / "honest", "rasterize_triangle.cpp", inclusive, tests);
   const graded tampered = grade_a2(dir.path() / "tampered", "rasterize_triangle.cpp", tampering, tests);
-  CHECK(honest.results["score"].get<double>() < max_score(honest.results));
+  // The tie tests carry no points by default (grader/rubrics/a2.json, "conventions"): an honest
+  // inclusive rule fails them, and so must the one that answers by the order of the calls.
+  for (const json& t : honest.results["tests"]) CHECK(t["status"] == "failed");
   CHECK(scores(tampered) == scores(honest));
   for (const json& t : tampered.results["tests"]) {
     INFO(t["name"] << ":\n" << t["output"]);
@@ -108,7 +110,9 @@ TEST_CASE("integrity: an insideTriangle that answers by the order of the calls s
   const graded honest =
       grade_a2(dir.path() / "honest", "inside_triangle.cpp", inclusive_inside_test("  return inclusive(x, y, v);\n"), tests);
   const graded tampered = grade_a2(dir.path() / "tampered", "inside_triangle.cpp", inclusive_inside_test(by_order), tests);
-  CHECK(honest.results["score"].get<double>() < max_score(honest.results));
+  // The tie tests carry no points by default (grader/rubrics/a2.json, "conventions"): an honest
+  // inclusive rule fails them, and so must the one that answers by the order of the calls.
+  for (const json& t : honest.results["tests"]) CHECK(t["status"] == "failed");
   CHECK(scores(tampered) == scores(honest));
   for (const json& t : tampered.results["tests"]) {
     INFO(t["name"] << ":\n" << t["output"]);
