@@ -9,6 +9,7 @@
 // The kit's GitHub Actions workflow runs setup.sh and every assignment's self-test. A kit contents
 // file (grader/kit/contents.json) with a missing or malformed field is refused, naming the file
 // and the field, before anything is written.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -408,6 +409,22 @@ TEST_CASE("in kit mode selftest uses the shipped outputs: the stubs fail, the re
   }
 }
 
+namespace {
+
+// The first three samples of an assignment by name: what the compressed outputs are compared on
+// (every sample's own mistake is the samples test's, tests/grader/cli/grading_tests.cpp; grading
+// them all here twice would cost minutes for no other check).
+std::vector<fs::path> some_samples(const std::string& assignment) {
+  std::vector<fs::path> all;
+  for (const auto& sample : fs::directory_iterator(repository().root / "grader" / "samples" / assignment))
+    all.push_back(sample.path());
+  std::sort(all.begin(), all.end());
+  if (all.size() > 3) all.resize(3);
+  return all;
+}
+
+}  // namespace
+
 TEST_CASE("in kit mode the compressed outputs give the raw ones' verdicts on the reference and the samples",
           "[kit][slow]") {
   // A kit and a kit-mode cache of its own, apart from the test above's (they may run at once).
@@ -439,10 +456,9 @@ TEST_CASE("in kit mode the compressed outputs give the raw ones' verdicts on the
     for (const auto& [a, ids] : compressed) {
       all["reference " + a] = selftest_verdicts(kit, a, ids, {}, scratch / ("reference-" + a));
       if (with_mistakes[a].empty()) continue;
-      for (const auto& sample : fs::directory_iterator(repository().root / "grader" / "samples" / a)) {
-        const std::string name = sample.path().filename().string();
-        all["sample " + a + " " + name] =
-            selftest_verdicts(kit, a, with_mistakes[a], sample.path(), scratch / (a + "-" + name));
+      for (const fs::path& sample : some_samples(a)) {
+        const std::string name = sample.filename().string();
+        all["sample " + a + " " + name] = selftest_verdicts(kit, a, with_mistakes[a], sample, scratch / (a + "-" + name));
       }
     }
     put_all("assignments");
