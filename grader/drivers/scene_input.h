@@ -35,7 +35,7 @@ inline json triangles_json(const std::vector<Triangle>& triangles) {
   for (const Triangle& t : triangles) {
     json v = json::array();
     for (int k = 0; k < 3; ++k) v.push_back(vector(t.v[k]));
-    out.push_back(json{{"v", v}, {"color", vector(t.getColor())}});
+    out.push_back(json{{"v", v}, {"color", vector(t.getColor())}, {"w", json::array({t.w[0], t.w[1], t.w[2]})}});
   }
   return out;
 }

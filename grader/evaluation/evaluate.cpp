@@ -152,11 +152,13 @@ std::vector<const mistake_model*> closest_mistakes(const test_spec& test, const 
         mistake_output(test, mistakes, mistake_outs, i, e, from_reference, message);
     if (!model || empty_output(*model)) continue;
     // A model that the test cannot tell from the right answer names nothing.
-    if (credit(compare(test, *model, e, &map, false, false).errors, test.metric) >= 1) continue;
+    const bool depth = mistakes[i].in_depth;
+    if (credit(compare(test, *model, e, &map, false, depth).errors, test.metric) >= 1) continue;
     const coverage_map model_map = coverage && from_reference
                                        ? classify_for(test, geometry_of(mistakes[i].input, *model), *model->image)
                                        : coverage_map{};
-    const double errors = compare(test, y, *model, from_reference ? &model_map : &map, from_reference, false).errors;
+    const double errors =
+        compare(test, y, *model, from_reference ? &model_map : &map, from_reference, depth).errors;
     if (errors > test.metric.full_credit_at || (!named.empty() && errors > best)) continue;
     if (!named.empty() && errors < best) named.clear();
     named.push_back(&mistakes[i]);

@@ -18,6 +18,9 @@ struct mistake_model {
   std::string id;           // "depth_reversed", "rotated_180", ...
   std::string description;  // the sentence a student reads: what the mistake is and how to fix it
   nlohmann::json input;     // null: no reference run needed
+  // The model differs from the right answer in the depth buffer alone (the course's w_reciprocal
+  // depth): it is told apart, and matched, with the test's depth check, which other models skip.
+  bool in_depth = false;
 };
 
 // The mistakes worth checking for this test (by its tasks and input kind).

@@ -47,6 +47,10 @@ const char* const kOpenGLProjection =
     "follows the lecture: M_ortho * M_persp->ortho with n = -zNear and f = -zFar, last row (0 0 1 0), near at "
     "NDC z = +1 (docs/students/conventions.md); with OpenGL's matrix every point is clipped away as behind the "
     "camera.";
+const char* const kAxisNotNormalised =
+    "This is Rodrigues' formula with the axis used as given: n n^T and the cross-product matrix [n]x are a "
+    "rotation only for a unit axis, and the tests pass axes such as (0, 3, 4). Normalise it first: n = "
+    "axis.normalized().";
 const char* const kTransposed =
     "This is the rotation by -angle (the transposed matrix): the minus sign is on the wrong sin. Counter-clockwise "
     "is [cos -sin; sin cos].";
@@ -75,6 +79,11 @@ const char* const kDepthNeverPasses =
     "Nothing passed the depth test: the depth buffer starts at +inf and smaller depth is closer, so a test such as "
     "depth > depth_buf[get_index(x, y)] is never true. Draw when depth < depth_buf[get_index(x, y)]. (Or "
     "rasterize_triangle is still the stub, which draws nothing.)";
+const char* const kWReciprocalDepth =
+    "This is the depth interpolated with the course skeleton's w_reciprocal hint, z = sum(alpha_i z_i / w_i) / "
+    "sum(alpha_i / w_i), on this kit's Triangle, whose w is the real clip-space w (the skeleton's is 1, so there "
+    "the hint does nothing). Depth after the perspective divide is already affine on screen: interpolate it "
+    "with the plain weights, alpha * z0 + beta * z1 + gamma * z2 (A2 handout, step 3).";
 const char* const kBlackEdges =
     "This is per-triangle blending (\"black edges\"): one depth and one colour per pixel, the colour scaled by the "
     "covered fraction, which mixes in the black background, also along edges that two triangles share. Keep a "
@@ -260,10 +269,63 @@ driver_output tie_model_output(const mistake_model& model, const test_spec& test
   return out;
 }
 
+// get_rotation with an axis that is not unit length: the axis used as given (rotation_output).
+void add_rotation_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
+  for (size_t i = 0; i < call_count(t.input); ++i) {
+    const json& axis = call_args(t.input, i)[0];
+    const double n = std::hypot(axis[0].get<double>(), axis[1].get<double>(), axis[2].get<double>());
+    if (n > 0 && std::abs(n - 1) > 1e-6) {
+      out.push_back({"axis_not_normalised", kAxisNotNormalised, nullptr});
+      return;
+    }
+  }
+}
+
+// Rodrigues' rotation by angle degrees about the axis n as given (not normalised).
+Eigen::Matrix4d rotation_about_raw_axis(const Eigen::Vector3d& n, double angle) {
+  const double a = angle * M_PI / 180.0;
+  Eigen::Matrix3d cross;
+  // clang-format off
+  cross << 0, -n.z(), n.y(),
+           n.z(), 0, -n.x(),
+           -n.y(), n.x(), 0;
+  // clang-format on
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<3, 3>(0, 0) = std::cos(a) * Eigen::Matrix3d::Identity() + (1 - std::cos(a)) * n * n.transpose() +
+                        std::sin(a) * cross;
+  return m;
+}
+
+json matrix_json(const Eigen::Matrix4d& p) {
+  json value = json::array();
+  for (int r = 0; r < 4; ++r) value.push_back(json::array({p(r, 0), p(r, 1), p(r, 2), p(r, 3)}));
+  return value;
+}
+
+// The output of axis_not_normalised: each call's matrix with the axis as given, where the
+// reference answers (it throws for the zero axis).
+driver_output rotation_output(const test_spec& test, const driver_output& expected) {
+  const std::vector<call_result> ref = call_results(expected.doc);
+  json results = json::array();
+  for (size_t i = 0; i < ref.size(); ++i) {
+    const json& a = call_args(test.input, i);
+    if (ref[i].threw) {
+      results.push_back(json{{"threw", ref[i].message}});
+      continue;
+    }
+    const Eigen::Vector3d axis(a[0][0].get<double>(), a[0][1].get<double>(), a[0][2].get<double>());
+    results.push_back(json{{"value", matrix_json(rotation_about_raw_axis(axis, a[1].get<double>()))}});
+  }
+  driver_output out;
+  out.doc = json{{"kind", "call"}, {"results", results}};
+  return out;
+}
+
 void add_call_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   const function_info* f = find_function(t.assignment, t.input.value("function", ""));
   if (!f) return;
   add_angle_mistakes(t, *f, out);
+  if (f->name == "get_rotation") add_rotation_mistakes(t, out);
   if (f->name == "phong_fragment_shader") add_phong_mistakes(t, out);
   if (f->name == "get_projection_matrix" || f->name == "project_to_ndc") {
     out.push_back({"positive_near_far", kPositiveNearFar, nullptr});
@@ -360,6 +422,8 @@ void add_filled_scene_mistakes(const test_spec& t, std::vector<mistake_model>& o
     out.push_back({"depth_reversed", kDepthReversed, transformed("depth_reversed", true)});
     if (samples == 1) out.push_back({"no_depth_test", kNoDepthTest, transformed("no_depth_test", true)});
   }
+  if (samples == 1 && t.metric.params.contains("depth_tolerance"))
+    out.push_back({"w_reciprocal_depth", kWReciprocalDepth, nullptr, true});
   if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
 }
 
@@ -398,7 +462,8 @@ Eigen::Matrix4d lecture_projection(double fov, double aspect, double n, double f
   return scale * translate * persp;
 }
 
-image_data black_edges_image(const std::vector<screen_triangle>& triangles, int width, int height, int samples) {
+image_data one_depth_per_pixel_image(const std::vector<screen_triangle>& triangles, int width, int height, int samples,
+                                     model_depth depth) {
   image_data img;
   img.width = width;
   img.height = height;
@@ -417,7 +482,8 @@ image_data black_edges_image(const std::vector<screen_triangle>& triangles, int 
         for (const Eigen::Vector2d& o : offsets) count += t.inside(x + o.x(), y + o.y()) ? 1 : 0;
         if (count == 0) continue;
         // In float, as a submission stores it: two triangles at one depth tie, and the first stays.
-        const float d = float(t.depth_at(x + 0.5, y + 0.5));
+        const float d = float(depth == model_depth::plane ? t.depth_at(x + 0.5, y + 0.5)
+                                                          : t.depth_w_reciprocal(x + 0.5, y + 0.5));
         const size_t i = img.index(x, y);
         if (!(d < img.depth[i])) continue;
         img.depth[i] = d;
@@ -432,6 +498,7 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
   if (!model.input.is_null()) return std::nullopt;
   const std::string kind = test.input.value("kind", "");
   if (kind == "call" && (model.id == "ties_inclusive" || model.id == "ties_strict")) return tie_model_output(model, test);
+  if (kind == "call" && model.id == "axis_not_normalised") return rotation_output(test, expected);
   driver_output out;
   if (kind == "call" && (model.id == "positive_near_far" || model.id == "degrees_as_radians" ||
                          driver::is_projection_mistake(model.id))) {
@@ -458,7 +525,7 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
                                    positive ? far : -far, !positive);
       json value = json::array();
       if (f == "get_projection_matrix") {
-        for (int r = 0; r < 4; ++r) value.push_back(json::array({p(r, 0), p(r, 1), p(r, 2), p(r, 3)}));
+        value = matrix_json(p);
       } else {
         for (const json& x : a[4]) {
           const Eigen::Vector4d c = p * Eigen::Vector4d(x[0].get<double>(), x[1].get<double>(), x[2].get<double>(), 1);
@@ -484,12 +551,18 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
     out.image = std::move(img);
     return out;
   }
+  if (model.id == "w_reciprocal_depth") {
+    out.doc = expected.doc;
+    out.image = one_depth_per_pixel_image(expected.screen_triangles, e.width, e.height, 1, model_depth::w_reciprocal);
+    out.screen_triangles = expected.screen_triangles;
+    return out;
+  }
   if (model.id == "msaa_black_edges") {
     std::vector<screen_triangle> tris = expected.screen_triangles;
     std::string error;
     if (kind == "screen_triangles" && !parse_triangles(test.input["triangles"], tris, error)) return std::nullopt;
     out.doc = expected.doc;
-    out.image = black_edges_image(tris, e.width, e.height, samples_per_pixel(test));
+    out.image = one_depth_per_pixel_image(tris, e.width, e.height, samples_per_pixel(test));
     out.screen_triangles = tris;
     return out;
   }

@@ -26,8 +26,15 @@ std::optional<mistake_model> nothing_drawn_mistake(const test_spec& t);
 // f = -zFar), t = tan(fov / 2) * |n| with the fov in degrees, or taken as radians.
 Eigen::Matrix4d lecture_projection(double fov, double aspect, double n, double f, bool fov_as_radians);
 
-// Black edges: each triangle in drawing order, each pixel it touches: one depth at the pixel
-// centre against one depth per pixel, and its colour scaled by its covered fraction of samples.
-image_data black_edges_image(const std::vector<screen_triangle>& triangles, int width, int height, int samples);
+// How a model's rasterizer takes a pixel's depth: on the triangle's plane at the pixel centre,
+// or by the course skeleton's w_reciprocal hint (screen_triangle::depth_w_reciprocal).
+enum class model_depth { plane, w_reciprocal };
+
+// A rasterizer with one depth and one colour per pixel: each triangle in drawing order, each pixel
+// it touches, its depth at the pixel centre against the pixel's, and its colour scaled by its
+// covered fraction of the samples. With several samples this is per-triangle blending ("black
+// edges"); with one, a plain z-buffer.
+image_data one_depth_per_pixel_image(const std::vector<screen_triangle>& triangles, int width, int height, int samples,
+                                     model_depth depth = model_depth::plane);
 
 }  // namespace grader

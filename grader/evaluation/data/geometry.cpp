@@ -40,6 +40,16 @@ double screen_triangle::depth_at(double x, double y) const {
   return alpha * v[0].z() + beta * v[1].z() + (1 - alpha - beta) * v[2].z();
 }
 
+double screen_triangle::depth_w_reciprocal(double x, double y) const {
+  const double area = signed_area();
+  if (area == 0) return std::numeric_limits<double>::quiet_NaN();
+  const double alpha = cross(v[1], v[2], x, y) / area;
+  const double beta = cross(v[2], v[0], x, y) / area;
+  const double gamma = 1 - alpha - beta;
+  const double w_reciprocal = 1 / (alpha / w[0] + beta / w[1] + gamma / w[2]);
+  return (alpha * v[0].z() / w[0] + beta * v[1].z() / w[1] + gamma * v[2].z() / w[2]) * w_reciprocal;
+}
+
 double screen_triangle::edge_distance(double x, double y) const {
   return std::min(
       {segment_distance(v[0], v[1], x, y), segment_distance(v[1], v[2], x, y), segment_distance(v[2], v[0], x, y)});
@@ -72,6 +82,13 @@ bool parse_triangles(const nlohmann::json& j, std::vector<screen_triangle>& out,
       for (int c = 0; c < 3; ++c) s.v[k][c] = t["v"][k][c].get<double>();
     }
     for (int c = 0; c < 3; ++c) s.color[c] = t["color"][c].get<double>();
+    if (t.contains("w")) {
+      if (!number3(t["w"])) {
+        error = "triangle " + std::to_string(i) + " w is not [w0, w1, w2]";
+        return false;
+      }
+      for (int k = 0; k < 3; ++k) s.w[k] = t["w"][k].get<double>();
+    }
     out.push_back(s);
   }
   return true;

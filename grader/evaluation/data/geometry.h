@@ -15,11 +15,16 @@ namespace grader {
 struct screen_triangle {
   Eigen::Vector3d v[3];   // (x, y, depth) in pixels, +y up
   Eigen::Vector3d color;  // RGB 0..255
+  Eigen::Vector3d w{1, 1, 1};  // the vertices' clip-space w (1 for a test's screen triangles)
 
   double signed_area() const;  // twice the area; > 0 counter-clockwise
   bool clockwise() const { return signed_area() < 0; }
   // Depth at (x, y) on the triangle's plane (NaN for a degenerate triangle).
   double depth_at(double x, double y) const;
+  // Depth at (x, y) by the course skeleton's w_reciprocal hint applied to the real w: the
+  // barycentric weights divided by w, z_interpolated = sum(alpha_i z_i / w_i) / sum(alpha_i / w_i),
+  // which is perspective-correct interpolation of a value that is already affine on screen.
+  double depth_w_reciprocal(double x, double y) const;
   // Distance from (x, y) to the nearest of the three edges (segments).
   double edge_distance(double x, double y) const;
   // Strictly inside (all three edge functions of one sign, none zero).
@@ -29,7 +34,8 @@ struct screen_triangle {
 // Distance from (x, y) to the segment a -> b (x and y of a and b).
 double segment_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double x, double y);
 
-// [{"v": [[x, y, z] x 3], "color": [r, g, b]}, ...]; false with a message when malformed.
+// [{"v": [[x, y, z] x 3], "color": [r, g, b], "w": [w0, w1, w2] (optional)}, ...]; false with a
+// message when malformed.
 bool parse_triangles(const nlohmann::json& j, std::vector<screen_triangle>& out, std::string& error);
 // [[x, y, z] x 3] (for call arguments), colour black.
 screen_triangle triangle_from_vertices(const nlohmann::json& v);

@@ -413,7 +413,7 @@ void check_metric(const checker& c, test_spec& t, const json& m) {
   spec.kind = c.string(c.require(m, "kind", "metric."), "metric.kind");
   static const std::map<std::string, std::set<std::string>> params{
       {"matrix", {"abs_tolerance", "rel_tolerance", "homogeneous_scale", "error_scale"}},
-      {"values", {"abs_tolerance", "rel_tolerance", "error_scale"}},
+      {"values", {"abs_tolerance", "rel_tolerance", "error_scale", "components"}},
       {"boolean", {"ambiguous_distance"}},
       {"throws", {}},
       {"coverage", {"ambiguous_distance", "depth_tie", "colour_threshold", "depth_tolerance", "shared_edge_tolerance"}},
@@ -440,6 +440,8 @@ void check_metric(const checker& c, test_spec& t, const json& m) {
       c.boolean(it.value(), "metric." + k);
     else if (k == "position_allowance")
       c.integer(it.value(), "metric." + k, 0, 3);
+    else if (k == "components")
+      c.integer(it.value(), "metric." + k, 1, 16);
     else
       c.number(it.value(), "metric." + k, 0);
     spec.params[k] = it.value();

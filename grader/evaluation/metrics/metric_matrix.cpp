@@ -71,12 +71,23 @@ struct tolerance {
   // 0: a value beyond the tolerance is one error. Else it counts by how far beyond it is, d:
   // min(1, d / error_scale) errors, so that an output off by a small constant keeps most points.
   double error_scale = 0;
+  // 0: every number compared. Else, of a list of points, only each point's first `components`
+  // (2: x and y of (x, y, z)); the others are ignored.
+  size_t components = 0;
 };
+
+std::string components_note(const tolerance& tol) {
+  if (tol.components == 0) return "";
+  static const char* const names[] = {"x", "x and y", "x, y and z"};
+  return tol.components <= 3 ? fmt::format("; of each point only {} compared", names[tol.components - 1])
+                             : fmt::format("; of each point only the first {} numbers compared", tol.components);
+}
 
 // One call compared: the numbers (flattened), which of them are wrong, how many errors they
 // count, and what is wrong in words.
 struct call_comparison {
   std::vector<double> ev, yv;
+  size_t point_size = 0;  // of a list of points, the numbers in each
   std::vector<bool> bad;
   size_t wrong = 0;   // values beyond the tolerance
   double errors = 0;  // what they count (error_scale)
@@ -97,7 +108,10 @@ double best_scale(const std::vector<double>& ev, const std::vector<double>& yv) 
 void compare_values(call_comparison& c, const tolerance& tol, bool matrix) {
   const double s = tol.homogeneous_scale ? best_scale(c.ev, c.yv) : 1;
   c.bad.assign(c.ev.size(), false);
+  size_t compared = 0;
   for (size_t k = 0; k < c.ev.size(); ++k) {
+    if (tol.components && c.point_size && k % c.point_size >= tol.components) continue;
+    ++compared;
     const double target = s * c.ev[k];
     const double allowed = s * tol.abs + tol.rel * std::abs(target), off = std::abs(c.yv[k] - target);
     if (std::isfinite(c.yv[k]) && off <= allowed) continue;
@@ -107,7 +121,7 @@ void compare_values(call_comparison& c, const tolerance& tol, bool matrix) {
   }
   if (c.wrong > 0)
     c.problem =
-        fmt::format("{} of {} {} differ{}", c.wrong, c.ev.size(), matrix ? "entries" : "values",
+        fmt::format("{} of {} {} differ{}", c.wrong, compared, matrix ? "entries" : "values",
                     tol.homogeneous_scale ? " (any positive multiple of the expected matrix is accepted)" : "");
   for (size_t k = 0; k < c.yv.size(); ++k)
     if (!std::isfinite(c.yv[k])) {
@@ -120,6 +134,7 @@ call_comparison compare_call(const call_result& e, const call_result& y, const t
   call_comparison c;
   std::string es, ys;
   if (!e.threw) flatten(e.value, c.ev, es);
+  if (!e.threw && is_matrix(e.value)) c.point_size = e.value[0].size();
   if (e.threw && y.threw) return c;
   if (e.threw) {
     c.errors = 1;
@@ -183,7 +198,8 @@ std::string show_wrong_call(const test_spec& test, size_t i, const call_result& 
 metric_outcome compare_numbers(const test_spec& test, const std::vector<call_result>& yours,
                                const std::vector<call_result>& expected) {
   const tolerance tol{param(test.metric, "abs_tolerance", 1e-5), param(test.metric, "rel_tolerance", 1e-4),
-                      test.metric.params.value("homogeneous_scale", false), param(test.metric, "error_scale", 0)};
+                      test.metric.params.value("homogeneous_scale", false), param(test.metric, "error_scale", 0),
+                      size_t(param(test.metric, "components", 0))};
   const bool matrix = test.metric.kind == "matrix";
   metric_outcome out;
   size_t wrong_calls = 0, shown = 0;
@@ -199,13 +215,16 @@ metric_outcome compare_numbers(const test_spec& test, const std::vector<call_res
   if (shown > 4) details += fmt::format("  ... and {} more calls that differ\n", shown - 4);
   out.summary =
       wrong_calls == 0
-          ? fmt::format("all {} calls match (tolerance {} + {} x |expected|)", expected.size(), tol.abs, tol.rel)
+          ? fmt::format("all {} calls match (tolerance {} + {} x |expected|{})", expected.size(), tol.abs, tol.rel,
+                        components_note(tol))
           : tol.error_scale > 0
           ? fmt::format("{} of {} calls differ: {:.3g} errors (tolerance {} + {} x |expected|; a value d beyond it "
-                        "counts min(1, d / {}) errors)",
-                        wrong_calls, expected.size(), out.errors, tol.abs, tol.rel, tol.error_scale)
-          : fmt::format("{} of {} calls differ: {} wrong {} (tolerance {} + {} x |expected|)", wrong_calls,
-                        expected.size(), out.errors, matrix ? "entries" : "values", tol.abs, tol.rel);
+                        "counts min(1, d / {}) errors{})",
+                        wrong_calls, expected.size(), out.errors, tol.abs, tol.rel, tol.error_scale,
+                        components_note(tol))
+          : fmt::format("{} of {} calls differ: {} wrong {} (tolerance {} + {} x |expected|{})", wrong_calls,
+                        expected.size(), out.errors, matrix ? "entries" : "values", tol.abs, tol.rel,
+                        components_note(tol));
   out.details = details;
   return out;
 }

@@ -493,7 +493,7 @@ TEST_CASE("output-only mistake models: positive n and f, black edges", "[grader]
       const Eigen::Vector3f c = geometry.color[geometry.at(x, y)];
       expected.set(x, y, c.x(), c.y(), c.z());
     }
-  const grader::image_data black = grader::black_edges_image(tris_of(quad), 16, 12, 4);
+  const grader::image_data black = grader::one_depth_per_pixel_image(tris_of(quad), 16, 12, 4);
   image yours(16, 12);
   yours.color = black.color;
   const auto ms_mistakes = grader::mistakes_for(ms);
