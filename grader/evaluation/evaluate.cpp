@@ -139,18 +139,24 @@ std::optional<driver_output> mistake_output(const test_spec& test, const std::ve
 }
 
 // The mistakes whose models the student's output matches best (within full credit), equally well,
-// in the models' order; empty when none does.
+// in the models' order; empty when none does. Of a blank output, the blank models go to `blank`.
 std::vector<const mistake_model*> closest_mistakes(const test_spec& test, const driver_output& y, const driver_output& e,
                                      const coverage_map& map, const std::vector<mistake_model>& mistakes,
-                                     const std::vector<std::filesystem::path>& mistake_outs, std::string& message) {
+                                     const std::vector<std::filesystem::path>& mistake_outs, std::string& message,
+                                     std::vector<const mistake_model*>& blank) {
   const bool coverage = test.metric.kind == "coverage";
+  const bool blank_output = empty_output(y) && !empty_output(e);
   double best = 0;
   std::vector<const mistake_model*> named;
   for (size_t i = 0; i < mistakes.size(); ++i) {
     bool from_reference = false;
     const std::optional<driver_output> model =
         mistake_output(test, mistakes, mistake_outs, i, e, from_reference, message);
-    if (!model || empty_output(*model)) continue;
+    if (!model) continue;
+    if (empty_output(*model)) {
+      if (blank_output) blank.push_back(&mistakes[i]);
+      continue;
+    }
     // A model that the test cannot tell from the right answer names nothing.
     const bool depth = mistakes[i].in_depth;
     if (credit(compare(test, *model, e, &map, false, depth).errors, test.metric) >= 1) continue;
@@ -205,7 +211,10 @@ void score(evaluation& ev, const test_spec& test, const driver_output& y, const 
   ev.fraction = credit(outcome.errors, test.metric);
   std::string message = outcome_lines(test, outcome, ev.fraction, y, e);
   if (ev.fraction < 1) {
-    std::vector<const mistake_model*> named = closest_mistakes(test, y, e, map, mistakes, mistake_outs, message);
+    std::vector<const mistake_model*> blank;
+    std::vector<const mistake_model*> named =
+        closest_mistakes(test, y, e, map, mistakes, mistake_outs, message, blank);
+    for (const mistake_model* m : blank) ev.blank_mistakes.push_back({m->id, m->description});
     const std::optional<mistake_model> nothing =
         named.empty() && y.image && e.image && all_black(*y.image) && !all_black(*e.image)
             ? nothing_drawn_mistake(test)

@@ -41,6 +41,10 @@ struct evaluation {
   // The mistakes whose models explain the output best, equally well (a test may not tell two apart:
   // with the nearer triangle drawn first, "no depth test" and "depth reversed" draw the same).
   std::vector<named_mistake> mistakes;
+  // Of a blank output (nothing drawn, every answer false or 0): the models that are blank too. A
+  // blank output cannot be told from work not done, so they are named only when another test of
+  // the same task names one of them alone (grader/results/likeliest_mistake.h).
+  std::vector<named_mistake> blank_mistakes;
   std::vector<image_triple> images;
 };
 

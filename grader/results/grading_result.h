@@ -22,6 +22,7 @@ struct test_result {
   std::string output;    // the feedback a student reads (run failures say what happened)
   std::optional<std::string> mistake;
   std::vector<named_mistake> mistakes;  // what the evaluation named (likeliest_mistake.h may settle it)
+  std::vector<named_mistake> blank_mistakes;  // evaluation.h
   std::vector<image_triple> images;
   double wall_s = 0, cpu_s = 0;
 };

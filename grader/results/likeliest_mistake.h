@@ -5,7 +5,8 @@
 // settle_mistakes: the likeliest mistake of a test whose output fits several equally well. With the
 // nearer triangle drawn first, "no depth test" and "depth reversed" draw the same picture; drawn
 // last, only the first of them loses. A mistake that other tests of the same task name alone is the
-// likeliest one: it becomes the test's mistake, and the feedback says why.
+// likeliest one: it becomes the test's mistake, and the feedback says why. So is it of a blank
+// output (nothing drawn) that a blank model fits: a wireframe clipped away by the negated matrix.
 //
 // forget_mistakes_of_stubs: an untouched stub makes no mistake. A test of a task whose file is the
 // stub (missing from the submission, or the same text) names none, and says the file is the stub.

@@ -19,6 +19,7 @@ test_result scored_test(const test_spec& spec, const evaluation& e) {
     r.output += (r.output.empty() ? "" : "\n") + spec.convention_note;
   r.mistake = e.mistake;
   r.mistakes = e.mistakes;
+  r.blank_mistakes = e.blank_mistakes;
   r.images = e.images;
   return r;
 }

@@ -21,6 +21,7 @@ add_executable(grader_cli_tests
   grading/intake_tests.cpp
   grading/test_zip.cpp
   results/gradescope_schema.cpp
+  results/likeliest_mistake_tests.cpp
   results/output_tests.cpp
   results/prairielearn_schema.cpp)
 target_include_directories(grader_cli_tests PRIVATE sandbox grading results)
