@@ -22,6 +22,11 @@ const char* const kPositiveNearFar =
 const char* const kPositiveNearFarImage =
     "Your picture is the expected one turned by 180 degrees: the projection was built with n = zNear and f = zFar "
     "(positive). The camera looks down -z: use n = -zNear and f = -zFar.";
+const char* const kPositiveNearFarZScale =
+    "This is the projection built with n = zNear and f = zFar (positive) and the z scale 2 / (f - n): every point "
+    "in front of the camera lands in front of the near plane (NDC z > 1) and is clipped away, so nothing is drawn "
+    "(with positive n and f alone, the picture would be turned by 180 degrees). The camera looks down -z: use n = "
+    "-zNear, f = -zFar, and the orthographic z scale 2 / (n - f).";
 const char* const kDegrees =
     "This is what the angle gives when it is taken as radians: std::cos and std::sin take radians, and the angle is "
     "in degrees. Convert it: angle * M_PI / 180.";
@@ -329,6 +334,7 @@ void add_call_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   if (f->name == "phong_fragment_shader") add_phong_mistakes(t, out);
   if (f->name == "get_projection_matrix" || f->name == "project_to_ndc") {
     out.push_back({"positive_near_far", kPositiveNearFar, nullptr});
+    out.push_back({"positive_near_far_z_scale", kPositiveNearFarZScale, nullptr});
     out.push_back({"degrees_as_radians", kDegreesFov, nullptr});
     for (const auto& [id, message] : projection_messages()) out.push_back({id, message, nullptr});
   }
@@ -392,6 +398,7 @@ void add_shaded_triangle_mistakes(const test_spec& t, std::vector<mistake_model>
 void add_wireframe_scene_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   if (has_task(t, "A1T2")) {
     out.push_back({"positive_near_far", kPositiveNearFarImage, nullptr});
+    out.push_back({"positive_near_far_z_scale", kPositiveNearFarZScale, nullptr});  // nothing drawn
     for (const auto& [id, message] : projection_messages()) {
       json input = t.input;
       input["projection_mistake"] = id;
@@ -500,10 +507,10 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
   if (kind == "call" && (model.id == "ties_inclusive" || model.id == "ties_strict")) return tie_model_output(model, test);
   if (kind == "call" && model.id == "axis_not_normalised") return rotation_output(test, expected);
   driver_output out;
-  if (kind == "call" && (model.id == "positive_near_far" || model.id == "degrees_as_radians" ||
-                         driver::is_projection_mistake(model.id))) {
+  if (kind == "call" && (model.id == "positive_near_far" || model.id == "positive_near_far_z_scale" ||
+                         model.id == "degrees_as_radians" || driver::is_projection_mistake(model.id))) {
     const std::string f = test.input.value("function", "");
-    const bool positive = model.id == "positive_near_far";
+    const bool positive = model.id == "positive_near_far" || model.id == "positive_near_far_z_scale";
     const std::vector<call_result> ref = call_results(expected.doc);
     json results = json::array();
     for (size_t i = 0; i < ref.size(); ++i) {
@@ -513,7 +520,7 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
         continue;
       }
       const double near = a[2].get<double>(), far = a[3].get<double>();
-      const Eigen::Matrix4d p =
+      Eigen::Matrix4d p =
           driver::is_projection_mistake(model.id)
               ? driver::projection_with_mistake(
                     model.id,
@@ -523,6 +530,7 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
                     a[0].get<double>(), a[1].get<double>(), near, far)
               : lecture_projection(a[0].get<double>(), a[1].get<double>(), positive ? near : -near,
                                    positive ? far : -far, !positive);
+      if (model.id == "positive_near_far_z_scale") p.row(2) = -p.row(2);
       json value = json::array();
       if (f == "get_projection_matrix") {
         value = matrix_json(p);
@@ -555,6 +563,14 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
     out.doc = expected.doc;
     out.image = one_depth_per_pixel_image(expected.screen_triangles, e.width, e.height, 1, model_depth::w_reciprocal);
     out.screen_triangles = expected.screen_triangles;
+    return out;
+  }
+  if (model.id == "positive_near_far_z_scale") {  // everything clipped: a blank picture
+    image_data img = e;
+    std::fill(img.color.begin(), img.color.end(), 0.0f);
+    std::fill(img.depth.begin(), img.depth.end(), std::numeric_limits<float>::infinity());
+    out.doc = expected.doc;
+    out.image = std::move(img);
     return out;
   }
   if (model.id == "msaa_black_edges") {
