@@ -94,6 +94,11 @@ const char* const kBlackEdges =
     "covered fraction, which mixes in the black background, also along edges that two triangles share. Keep a "
     "depth and a colour per sample (sample_depth, set_sample).";
 
+const char* const kMsaaColourTimesCoverage =
+    "This is MSAA with each sample's colour scaled by the covered fraction of the pixel (t.getColor() * count / "
+    "n given to set_sample): coverage is then counted twice, since the resolve already averages the samples, and "
+    "every edge is darkened, also the edge that two triangles share. Give a covered sample the triangle's colour "
+    "as it is.";
 const char* const kMissingNormalisation =
     "This is Blinn-Phong with no vector made unit length: n as interpolated, l = light - point, v = eye - point and "
     "h = l + v. Dot products of such vectors are not cosines (l is about 30 units long here), so the diffuse and "
@@ -343,6 +348,11 @@ void add_call_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   add_tie_mistakes(t, *f, out);
 }
 
+void add_msaa_mistakes(std::vector<mistake_model>& out) {
+  out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
+  out.push_back({"msaa_colour_times_coverage", kMsaaColourTimesCoverage, nullptr});
+}
+
 void add_screen_triangle_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   const int samples = t.input.value("samples", 1);
   const json& tris = t.input["triangles"];
@@ -381,7 +391,7 @@ void add_screen_triangle_mistakes(const test_spec& t, std::vector<mistake_model>
       out.push_back({"no_depth_test", kNoDepthTest, last_wins});
     }
   }
-  if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
+  if (samples > 1) add_msaa_mistakes(out);
 }
 
 void add_shaded_triangle_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
@@ -431,7 +441,7 @@ void add_filled_scene_mistakes(const test_spec& t, std::vector<mistake_model>& o
   }
   if (samples == 1 && t.metric.params.contains("depth_tolerance"))
     out.push_back({"w_reciprocal_depth", kWReciprocalDepth, nullptr, true});
-  if (samples > 1) out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
+  if (samples > 1) add_msaa_mistakes(out);
 }
 
 }  // namespace
@@ -497,6 +507,50 @@ image_data one_depth_per_pixel_image(const std::vector<screen_triangle>& triangl
         for (int c = 0; c < 3; ++c) img.color[i * 3 + c] = float(t.color[c] * count / double(offsets.size()));
       }
   }
+  return img;
+}
+
+image_data colour_times_coverage_image(const std::vector<screen_triangle>& triangles, int width, int height,
+                                      int samples) {
+  const std::vector<Eigen::Vector2d> offsets = sample_offsets(samples);
+  const size_t n = offsets.size(), pixels = size_t(width) * height;
+  std::vector<Eigen::Vector3f> colour(pixels * n, Eigen::Vector3f::Zero());
+  std::vector<float> depth(pixels * n, std::numeric_limits<float>::infinity());
+  for (const screen_triangle& t : triangles) {
+    if (t.signed_area() == 0) continue;
+    const int x0 = std::max(0, int(std::floor(std::min({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
+    const int x1 = std::min(width - 1, int(std::floor(std::max({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
+    const int y0 = std::max(0, int(std::floor(std::min({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
+    const int y1 = std::min(height - 1, int(std::floor(std::max({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const size_t p = size_t(y) * width + x;
+        size_t covered = 0;
+        for (const Eigen::Vector2d& o : offsets) covered += t.inside(x + o.x(), y + o.y()) ? 1 : 0;
+        const double scale = double(covered) / n;
+        for (size_t s = 0; s < n; ++s) {
+          const double sx = x + offsets[s].x(), sy = y + offsets[s].y();
+          if (!t.inside(sx, sy)) continue;
+          const float d = float(t.depth_at(sx, sy));  // in float, as a submission stores it
+          float& stored = depth[p * n + s];
+          if (!(d < stored)) continue;
+          stored = d;
+          colour[p * n + s] = (t.color * scale).cast<float>();
+        }
+      }
+  }
+  image_data img;
+  img.width = width;
+  img.height = height;
+  img.color.assign(pixels * 3, 0.0f);
+  img.depth.assign(pixels, std::numeric_limits<float>::infinity());
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const size_t p = size_t(y) * width + x, i = img.index(x, y);
+      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+      for (size_t s = 0; s < n; ++s) sum += colour[p * n + s];
+      for (int c = 0; c < 3; ++c) img.color[i * 3 + c] = sum[c] / float(n);
+    }
   return img;
 }
 
@@ -573,12 +627,14 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
     out.image = std::move(img);
     return out;
   }
-  if (model.id == "msaa_black_edges") {
+  if (model.id == "msaa_black_edges" || model.id == "msaa_colour_times_coverage") {
     std::vector<screen_triangle> tris = expected.screen_triangles;
     std::string error;
     if (kind == "screen_triangles" && !parse_triangles(test.input["triangles"], tris, error)) return std::nullopt;
+    const int samples = samples_per_pixel(test);
     out.doc = expected.doc;
-    out.image = one_depth_per_pixel_image(tris, e.width, e.height, samples_per_pixel(test));
+    out.image = model.id == "msaa_black_edges" ? one_depth_per_pixel_image(tris, e.width, e.height, samples)
+                : colour_times_coverage_image(tris, e.width, e.height, samples);
     out.screen_triangles = tris;
     return out;
   }

@@ -37,4 +37,10 @@ enum class model_depth { plane, w_reciprocal };
 image_data one_depth_per_pixel_image(const std::vector<screen_triangle>& triangles, int width, int height, int samples,
                                      model_depth depth = model_depth::plane);
 
+// MSAA with a depth and a colour per sample, each covered sample's colour scaled by the triangle's
+// covered fraction of the pixel (coverage counted twice: the resolve averages the samples); the
+// samples' colours averaged per pixel, as the framework resolves them.
+image_data colour_times_coverage_image(const std::vector<screen_triangle>& triangles, int width, int height,
+                                      int samples);
+
 }  // namespace grader
