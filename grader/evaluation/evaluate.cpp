@@ -163,8 +163,11 @@ std::vector<const mistake_model*> closest_mistakes(const test_spec& test, const 
     const coverage_map model_map = coverage && from_reference
                                        ? classify_for(test, geometry_of(mistakes[i].input, *model), *model->image)
                                        : coverage_map{};
+    // A boolean model run on moved points is uncertain where those points lie on an edge.
+    test_spec judged = test;
+    if (from_reference && test.metric.kind == "boolean") judged.input = mistakes[i].input;
     const double errors =
-        compare(test, y, *model, from_reference ? &model_map : &map, from_reference, depth).errors;
+        compare(judged, y, *model, from_reference ? &model_map : &map, from_reference, depth).errors;
     if (errors > test.metric.full_credit_at || (!named.empty() && errors > best)) continue;
     if (!named.empty() && errors < best) named.clear();
     named.push_back(&mistakes[i]);

@@ -73,6 +73,11 @@ const char* const kTiesStrict =
 const char* const kHalfPixel =
     "This is what sampling at the pixel corner (x, y) instead of its centre (x + 0.5, y + 0.5) gives: the "
     "triangles move by half a pixel. Sample at the centre, and do not truncate the sample position to int.";
+const char* const kInsideAddsHalf =
+    "This is insideTriangle testing (x + 0.5, y + 0.5) instead of the point it is given: the course skeleton's "
+    "insideTriangle takes a pixel's integer coordinates, so solutions add the half pixel inside it. In this kit "
+    "insideTriangle(x, y, v) takes the sample point itself (rasterize_triangle passes the centre x + 0.5, "
+    "y + 0.5, and MSAA passes each sample): test (x, y) as given.";
 const char* const kDepthReversed =
     "This is the picture with the depth order inverted: the farther triangle wins. In this kit smaller depth is "
     "closer and the depth buffer starts at +inf: draw when depth < depth_buf[get_index(x, y)].";
@@ -222,6 +227,16 @@ std::function<json(json)> clockwise_dropper(const std::string& function, bool& c
   };
 }
 
+// An inside test of A2 that adds the half pixel itself: the reference asked about (x + 0.5, y + 0.5).
+void add_inside_adds_half(const test_spec& t, const function_info& f, std::vector<mistake_model>& out) {
+  if (f.name != "insideTriangle" && f.name != "count_inside") return;
+  out.push_back({"inside_adds_half", kInsideAddsHalf, with_calls(t.input, [](json args) {
+                   args[0] = args[0].get<double>() + 0.5;
+                   args[1] = args[1].get<double>() + 0.5;
+                   return args;
+                 })});
+}
+
 // A call of an inside test with triangles of both windings: the clockwise ones rejected.
 void add_clockwise_call_mistake(const test_spec& t, const function_info& f, std::vector<mistake_model>& out) {
   bool cw = false, ccw = false;
@@ -345,6 +360,7 @@ void add_call_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   }
   if (f->name == "insideTriangle" || f->name == "count_inside" || f->name == "point_in_triangle")
     add_clockwise_call_mistake(t, *f, out);
+  add_inside_adds_half(t, *f, out);
   add_tie_mistakes(t, *f, out);
 }
 

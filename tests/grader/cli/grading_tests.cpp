@@ -147,11 +147,13 @@ namespace {
 
 // What a sample's README promises, read from its sentence "It should lose ...": the ids of the
 // tests it loses (`a2t2-depth-*`, and `-overlap` for the test of the same family ending so) up to
-// "keep", and the mistake the feedback names ("naming `depth_reversed`").
+// "keep", and the mistake the feedback names ("naming `depth_reversed`"); the ids in "(no mistake
+// named: ...)" are lost tests that need not name it (another mistake of theirs hides it).
 struct promise {
   bool loses_nothing = false;
   bool full_marks = false;  // "... and keep full marks": what it loses carries no points
   std::set<std::string> lost;
+  std::set<std::string> unnamed;
   std::string mistake;
 };
 
@@ -169,6 +171,8 @@ promise read_promise(const fs::path& readme, const std::vector<std::string>& ids
   size_t keep = text.find("keep", start);
   if (keep == std::string::npos) keep = text.size();
   std::string family;  // the first part of the last full id: "a2t3" of "a2t3-shared-edge"
+  const size_t unnamed_from = text.find("(no mistake named:", start);
+  const size_t unnamed_to = unnamed_from == std::string::npos ? unnamed_from : text.find(')', unnamed_from);
   for (size_t at = text.find('`', start); at != std::string::npos && at < keep; at = text.find('`', at + 1)) {
     const size_t close = text.find('`', at + 1);
     if (close == std::string::npos) break;
@@ -196,6 +200,8 @@ promise read_promise(const fs::path& readme, const std::vector<std::string>& ids
     CHECK(!matches.empty());  // the README names a test that exists
     if (token.front() != '-') family = token.substr(0, token.find('-'));
     p.lost.insert(matches.begin(), matches.end());
+    if (unnamed_from != std::string::npos && at > unnamed_from && at < unnamed_to)
+      p.unnamed.insert(matches.begin(), matches.end());
   }
   return p;
 }
@@ -232,7 +238,7 @@ TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][
         CHECK(t["status"] == (lost ? "failed" : "passed"));
         // Every lost test names the sample's mistake (the README's "each naming ..."), and no
         // other mistake is named anywhere.
-        if (lost) CHECK(has_tag(t, "mistake:" + p.mistake));
+        if (lost && !p.unnamed.count(id)) CHECK(has_tag(t, "mistake:" + p.mistake));
         for (const json& tag : t["tags"]) {
           if (tag.get<std::string>().rfind("mistake:", 0) == 0) CHECK(tag == "mistake:" + p.mistake);
         }
