@@ -7,7 +7,7 @@
 //
 // bump_normal(payload): the normal payload.normal bent by the slope of the height map
 // payload.texture (a3_shading::height(texture, u, v), (u, v) = payload.tex_coords), unit length:
-//   n = normalize(payload.normal);
+//   n = normalize(payload.normal) (it arrives unit length from A3T1; normalising does no harm);
 //   the tangent frame (README.md, "The TBN matrix"): T = normalize(y_axis x n) (along +u),
 //     B = n x T (along +v), with y_axis = (0, 1, 0); where n is parallel to the y axis (|y x n|
 //     below 1e-6) take T = (1, 0, 0);

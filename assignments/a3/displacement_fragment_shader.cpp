@@ -6,7 +6,7 @@
 // A3T5: displacement_fragment_shader (displacement mapping, shaded)
 //
 // Moves the surface point along its unit normal by the height map and shades the moved point:
-//   n = normalize(payload.normal);
+//   n = normalize(payload.normal) (it arrives unit length from A3T1; normalising does no harm);
 //   point = payload.view_pos + kn * n * height(u, v) / 255   (a3_shading::height, the
 //                                                 texture at payload.tex_coords);
 //   normal = bump_normal(payload)                     (A3T4: the slope of the same height map);

@@ -12,7 +12,8 @@
 // where, for each light,
 //   l = unit vector from the point TO the light, r = the distance from the point to the light,
 //   v = unit vector from the point to the eye, h = (l + v) / |l + v| (the half vector),
-//   n = the unit normal (normalise payload.normal: interpolated normals are not unit length).
+//   n = payload.normal, which arrives UNIT LENGTH (A3T1's rasterize_triangle normalises the
+//       interpolated normal, as the course's rasterizer does; normalising it again does no harm).
 // kd = payload.color (RGB 0..1); ka, ks, Ia = amb_light_intensity, p: a3_shading. The products
 // are per channel (cwiseProduct). The ambient term is added ONCE, not once per light. Return
 // L * 255.

@@ -23,7 +23,8 @@
 //      attribute A is interpolated as
 //        (alpha A0 / w0 + beta A1 / w1 + gamma A2 / w2) / (alpha / w0 + beta / w1 + gamma / w2)
 //      with wi = t.w[i] (framework/course/perspective_interpolation.h does exactly this);
-//   4. build the payload and shade:
+//   4. build the payload and shade, with the interpolated normal normalised (the shaders'
+//      contract: payload.normal arrives unit length, as the course's rasterizer gives it):
 //        fragment_shader_payload payload(color, normal.normalized(), tex_coords,
 //                                        texture ? &*texture : nullptr);
 //        payload.view_pos = view_position;

@@ -165,6 +165,40 @@ std::vector<const mistake_model*> closest_mistakes(const test_spec& test, const 
   return named;
 }
 
+// A solution that follows a convention the rubric recognises by a model (rubric_file.h): scored
+// against that model's output instead, with the share of the points the rubric lets it keep, when
+// that gives more than the reference. Returns the feedback's line ("" when no convention helps).
+std::string apply_model_conventions(evaluation& ev, const test_spec& test, const driver_output& y,
+                                    const driver_output& e, const coverage_map& map,
+                                    const std::vector<mistake_model>& mistakes,
+                                    const std::vector<std::filesystem::path>& mistake_outs, std::string& message) {
+  double best = ev.fraction, best_credit = 0;
+  const mistake_model* used = nullptr;
+  for (size_t i = 0; i < mistakes.size(); ++i) {
+    const auto c = test.model_conventions.find(mistakes[i].id);
+    if (c == test.model_conventions.end()) continue;
+    bool from_reference = false;
+    const std::optional<driver_output> model = mistake_output(test, mistakes, mistake_outs, i, e, from_reference, message);
+    if (!model || empty_output(*model)) continue;
+    if (credit(compare(test, *model, e, &map, false, false).errors, test.metric) >= 1) continue;
+    const double against = credit(compare(test, y, *model, &map, false, false).errors, test.metric);
+    if (against * c->second.keeps > best + 1e-12) {
+      best = against * c->second.keeps;
+      best_credit = against;
+      used = &mistakes[i];
+    }
+  }
+  if (!used) return "";
+  ev.fraction = best;
+  const test_spec::model_convention& c = test.model_conventions.at(used->id);
+  const std::string kept = c.keeps >= 1 ? "accepts it in full"
+                                        : fmt::format("keeps {:.0f}% of the test's points for it", c.keeps * 100);
+  return fmt::format(
+      "Scored against {} ({}): credit {:.0f}% against it; this course's rubric {} (conventions in "
+      "grader/rubrics/{}.json): {:.0f}% of {} point{}.\n",
+      c.title, used->id, best_credit * 100, kept, test.assignment, best * 100, test.points, test.points == 1 ? "" : "s");
+}
+
 // The pictures of a test not passed: as text when they are small, else PNG files in image_dir
 // (added to ev.images).
 std::string pictures(evaluation& ev, const test_spec& test, const image_data& y, const image_data& e,
@@ -214,6 +248,8 @@ void score(evaluation& ev, const test_spec& test, const driver_output& y, const 
       ev.mistake = named.front()->id;
       message += mistake_lines(ev.mistakes);
     }
+    const std::string convention = apply_model_conventions(ev, test, y, e, map, mistakes, mistake_outs, message);
+    message += convention;
   }
   if (ev.fraction < 1 && outcome.pixels && y.image)
     message += pictures(ev, test, *y.image, *e.image, *outcome.pixels, geometry, image_dir);

@@ -96,9 +96,40 @@ const char* const kNoDistanceFalloff =
     "with r the distance from the light to the point (here about 30 units, so r^2 is about 900). Divide the "
     "light's intensity by r^2 before the diffuse and specular terms.";
 const char* const kAmbientPerLight =
-    "This is Blinn-Phong with the ambient term added once per light, inside the light loop, as the course "
-    "skeleton's loop invites: with the two lights every channel is off by ka * amb_light_intensity * 255 = 12.75. "
-    "This kit's handout asks for the lecture's formula, the ambient term once: add it before the loop.";
+    "This is the course skeleton's convention: the ambient term added inside the light loop, once per light, as "
+    "its TODO invites; with the two lights every channel is off by ka * amb_light_intensity * 255 = 12.75. The "
+    "kit's handout asks for the lecture's formula, the ambient term once: add it before the loop.";
+const char* const kCourseEyePosition =
+    "This is the course skeleton's convention: the eye at (0, 0, 10) against view-space points, which puts the "
+    "viewer 20 units behind the camera and moves the highlights. The kit's handout asks for the eye at the "
+    "view-space origin, a3_shading::eye_pos = (0, 0, 0), where the camera is in view space.";
+const char* const kCourseTangent =
+    "This is the course skeleton's convention: the tangent t = (x y / sqrt(x^2 + z^2), sqrt(x^2 + z^2), "
+    "z y / sqrt(x^2 + z^2)), which is not perpendicular to the normal off the equator and points along v. The "
+    "kit's handout asks for T = normalize(y_axis x n), B = n x T (README.md, \"The TBN matrix\").";
+const char* const kCourseDisplacementHeight =
+    "This is the course skeleton's convention: the point moved by kn * n * h(u, v), with heights up to "
+    "sqrt(3) * 255, so by up to 44 units, past the camera and the lights. The kit's handout asks for "
+    "kn * n * h(u, v) / 255.";
+const char* const kNormalNotNormalised =
+    "This is the interpolated normal handed to the shader as it is: between the vertices it is shorter than 1. "
+    "The shaders' contract (a3.h, as the course's rasterizer does) is that payload.normal arrives unit length: "
+    "normalise it once, in rasterize_triangle; a shader that normalises it itself hides it there only, and "
+    "every other shader gets it wrong.";
+const char* const kVNotFlipped =
+    "This is the texture read upside down: v = 0 is the BOTTOM of the image and its row 0 the top, so the row "
+    "is (1 - v) * height, not v * height: y = (1 - v) * height - 0.5 in texel-centre units.";
+const char* const kVFlippedTwice =
+    "This is the texture read upside down: getColor(u, v) takes v as it is (v = 0 at the bottom of the image) "
+    "and turns it into the image's row itself. Pass payload.tex_coords as they are, not 1 - v.";
+const char* const kBilinearWeightsSwapped =
+    "This is bilinear interpolation with each weight on the wrong texel: with s = x - i0, texel i0 gets 1 - s "
+    "and texel i0 + 1 gets s (lerp(s, c0, c1) = c0 + s (c1 - c0)), and the same with t in y. At a texel centre "
+    "you then get its neighbour instead of the texel.";
+const char* const kBilinearHalfTexelOff =
+    "This is bilinear interpolation half a texel off: texel centres are at (i + 0.5) / width, so in texel-centre "
+    "units x = u * width - 0.5 and y = (1 - v) * height - 0.5. Without the - 0.5 the texture moves by half a "
+    "texel, and at a texel centre you get a mix of two texels.";
 const char* const kSpecularUnclamped =
     "This is Blinn-Phong with the specular term pow(n.h, p) without max(0, n.h): p = 150 is even, so a normal "
     "facing away from the half vector gets a highlight. Use pow(max(0, n.h), p).";
@@ -144,19 +175,54 @@ void add_angle_mistakes(const test_spec& t, const function_info& f, std::vector<
                  })});
 }
 
-// The Blinn-Phong mistakes: the driver's phong_mistake with the mistake's name as a last argument.
-void add_phong_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
-  for (const auto& [name, message] :
-       {std::pair{"missing_normalisation", kMissingNormalisation}, std::pair{"half_vector_wrong", kHalfVectorWrong},
-        std::pair{"half_vector_unnormalised", kHalfVectorUnnormalised},
-        std::pair{"specular_unclamped", kSpecularUnclamped}, std::pair{"no_distance_falloff", kNoDistanceFalloff},
-        std::pair{"ambient_per_light", kAmbientPerLight}}) {
-    json input = with_calls(t.input, [name = name](json args) {
-      args.push_back(name);
-      return args;
-    });
-    input["function"] = "phong_mistake";
-    out.push_back({name, message, input});
+// A model run by the driver's function `driver_function` on each call's arguments with `extra`
+// appended (a3_driver.cpp: shader_mistake, bilinear_mistake).
+mistake_model driver_mistake(const test_spec& t, const std::string& driver_function, const json& extra,
+                             const char* id, const char* message) {
+  json input = with_calls(t.input, [&extra](json args) {
+    for (const json& e : extra) args.push_back(e);
+    return args;
+  });
+  input["function"] = driver_function;
+  return {id, message, input};
+}
+
+// A model of a texture lookup read upside down: the call's v (at index v_arg, or of the (u, v) at
+// uv_arg) replaced by 1 - v.
+mistake_model upside_down(const test_spec& t, int uv_arg, int v_arg, const char* id, const char* message) {
+  return {id, message, with_calls(t.input, [uv_arg, v_arg](json args) {
+            json& v = uv_arg >= 0 ? args[uv_arg][1] : args[v_arg];
+            v = 1.0 - v.get<double>();
+            return args;
+          })};
+}
+
+// A3's shaders and bilinear lookup: the lighting mistakes and the course skeleton's conventions in
+// the shaders that light (Blinn-Phong, copied into A3T3 and A3T5 as the course's shaders are),
+// the course's bump mapping, a texture read upside down, the bilinear mistakes.
+void add_a3_call_mistakes(const test_spec& t, const function_info& f, std::vector<mistake_model>& out) {
+  const std::string& shader = f.name;
+  if (shader == "phong_fragment_shader" || shader == "texture_fragment_shader" ||
+      shader == "displacement_fragment_shader") {
+    for (const auto& [id, message] :
+         {std::pair{"missing_normalisation", kMissingNormalisation}, std::pair{"half_vector_wrong", kHalfVectorWrong},
+          std::pair{"half_vector_unnormalised", kHalfVectorUnnormalised},
+          std::pair{"specular_unclamped", kSpecularUnclamped}, std::pair{"no_distance_falloff", kNoDistanceFalloff},
+          std::pair{"ambient_per_light", kAmbientPerLight}, std::pair{"course_eye_position", kCourseEyePosition}})
+      out.push_back(driver_mistake(t, "shader_mistake", json::array({shader, id}), id, message));
+  }
+  if (shader == "bump_fragment_shader" || shader == "displacement_fragment_shader")
+    out.push_back(driver_mistake(t, "shader_mistake", json::array({shader, "course_tangent"}), "course_tangent",
+                                 kCourseTangent));
+  if (shader == "displacement_fragment_shader")
+    out.push_back(driver_mistake(t, "shader_mistake", json::array({shader, "course_displacement_height"}),
+                                 "course_displacement_height", kCourseDisplacementHeight));
+  if (shader == "texture_fragment_shader") out.push_back(upside_down(t, 2, -1, "v_flipped_twice", kVFlippedTwice));
+  if (shader == "getColorBilinear") {
+    out.push_back(upside_down(t, -1, 2, "v_not_flipped", kVNotFlipped));
+    for (const auto& [id, message] : {std::pair{"bilinear_weights_swapped", kBilinearWeightsSwapped},
+                                      std::pair{"bilinear_half_texel_off", kBilinearHalfTexelOff}})
+      out.push_back(driver_mistake(t, "bilinear_mistake", json::array({id}), id, message));
   }
 }
 
@@ -264,7 +330,7 @@ void add_call_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
   const function_info* f = find_function(t.assignment, t.input.value("function", ""));
   if (!f) return;
   add_angle_mistakes(t, *f, out);
-  if (f->name == "phong_fragment_shader") add_phong_mistakes(t, out);
+  if (t.assignment == "a3") add_a3_call_mistakes(t, *f, out);
   if (f->name == "get_projection_matrix" || f->name == "project_to_ndc") {
     out.push_back({"positive_near_far", kPositiveNearFar, nullptr});
     out.push_back({"degrees_as_radians", kDegreesFov, nullptr});
@@ -324,6 +390,29 @@ void add_shaded_triangle_mistakes(const test_spec& t, std::vector<mistake_model>
     tri["w"] = json::array({1, 1, 1});
   }
   if (perspective) out.push_back({"affine_interpolation", kAffine, input});
+  // Sampled at the pixel corner (x, y): the attributes of the triangle moved by half a pixel.
+  json corner = t.input;
+  for (json& tri : corner["triangles"])
+    for (json& v : tri["v"]) {
+      v[0] = v[0].get<double>() + 0.5;
+      v[1] = v[1].get<double>() + 0.5;
+    }
+  out.push_back({"half_pixel_off", kHalfPixel, corner});
+  // The normal shown as it arrives, not normalised: the colours interpolate as the normal does
+  // (same weights), so the vertices' colours (n + 1) / 2 shown as colours are the unnormalised
+  // interpolation shown as a normal.
+  if (t.input.value("shader", "") == "normal_raw") {
+    json raw = t.input;
+    raw["shader"] = "color";
+    for (json& tri : raw["triangles"]) {
+      json colors = json::array();
+      for (const json& n : tri["normals"])
+        colors.push_back(json::array({(n[0].get<double>() + 1) / 2 * 255, (n[1].get<double>() + 1) / 2 * 255,
+                                      (n[2].get<double>() + 1) / 2 * 255}));
+      tri["colors"] = colors;
+    }
+    out.push_back({"normal_not_normalised", kNormalNotNormalised, raw});
+  }
 }
 
 // A wireframe scene: the projection and rotation mistakes, where the student's code draws them.
@@ -364,6 +453,12 @@ void add_filled_scene_mistakes(const test_spec& t, std::vector<mistake_model>& o
 }
 
 }  // namespace
+
+const std::vector<std::string>& convention_models() {
+  static const std::vector<std::string> ids{"ambient_per_light", "course_eye_position", "course_tangent",
+                                            "course_displacement_height"};
+  return ids;
+}
 
 std::vector<mistake_model> mistakes_for(const test_spec& t) {
   std::vector<mistake_model> out;

@@ -6,11 +6,18 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "evaluation/evaluation.h"
 #include "evaluation/data/outputs.h"
 
 namespace grader {
+
+// The mistake models that are the course skeleton's conventions (A3: the ambient term per light,
+// the eye at (0, 0, 10), the course's tangent, displacement without / 255): the ids a rubric file's
+// conventions recognised by a model may name (rubric_file.h).
+const std::vector<std::string>& convention_models();
 
 // The output of an output-only model (input null) for this test, from the reference's output;
 // empty when the model does not apply.

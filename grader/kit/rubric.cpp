@@ -75,6 +75,13 @@ std::string rubric_markdown(const rubric& r, const std::vector<test_spec>& tests
   md << "| **" << points_text(total) << "**" << (bonus > 0 ? " + " + points_text(bonus) + " bonus" : "")
      << " | | | |\n\n";
   for (const rubric_convention& c : r.conventions) {
+    if (c.by_model) {
+      md << "A solution that follows " << c.title << " (`" << c.id << "`) is recognised and scored against it: it "
+         << (c.accept ? std::string("loses nothing")
+                      : "keeps " + points_text(100 * (1 - c.share)) + "% of each test's points where it shows")
+         << " (`conventions` in `grader/rubrics/" << a << ".json`). " << c.feedback << "\n\n";
+      continue;
+    }
     md << "Of the row \"" << c.row << "\", " << c.title << " is worth "
        << (c.points <= 0 ? std::string("no points") : points_text(c.points) + " points")
        << " (`conventions` in `grader/rubrics/" << a << ".json`): " << c.feedback << "\n\n";

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/points_text.h"
+#include "evaluation/mistakes.h"
 
 namespace grader {
 namespace fs = std::filesystem;
@@ -53,9 +54,38 @@ rubric_row read_row(const fs::path& file, const json& row, const std::string& wh
   return out;
 }
 
+// A convention recognised by a model: {id, title, share, accept, feedback, about}.
+rubric_convention read_model_convention(const fs::path& file, const json& c, const std::string& where) {
+  rubric_convention out;
+  out.by_model = true;
+  out.id = text_field(file, c, "id", where);
+  out.title = text_field(file, c, "title", where);
+  out.feedback = text_field(file, c, "feedback", where);
+  const std::vector<std::string>& models = convention_models();
+  if (std::find(models.begin(), models.end(), out.id) == models.end()) {
+    std::string known;
+    for (const std::string& m : models) known += (known.empty() ? "" : ", ") + m;
+    fail(file, where + "id", "\"" + out.id + "\" is not a convention the grader recognises by a model (" + known + ")");
+  }
+  for (const char* key : {"row", "points"})
+    if (c.contains(key))
+      fail(file, where + key, "a convention recognised by a model (with \"share\") is weighed in every test it "
+                              "applies to: it has no row or points");
+  if (!c["share"].is_number() || !(c["share"].get<double>() >= 0 && c["share"].get<double>() <= 1))
+    fail(file, where + "share", "expected a number from 0 to 1 (the share of a test's points it costs)");
+  out.share = c["share"];
+  if (c.contains("accept")) {
+    if (!c["accept"].is_boolean()) fail(file, where + "accept", "expected true or false");
+    out.accept = c["accept"];
+  }
+  return out;
+}
+
 rubric_convention read_convention(const fs::path& file, const json& c, const std::string& where,
                                   const std::vector<rubric_row>& rows) {
   if (!c.is_object()) fail(file, where.substr(0, where.size() - 1), "expected an object");
+  if (c.contains("share")) return read_model_convention(file, c, where);
+  if (c.contains("accept")) fail(file, where + "accept", "only a convention recognised by a model (with \"share\") has it");
   rubric_convention out;
   out.id = text_field(file, c, "id", where);
   out.title = text_field(file, c, "title", where);
@@ -115,6 +145,10 @@ rubric load_rubric(const fs::path& file) {
 }
 
 void weigh_conventions(std::vector<test_spec>& tests, const rubric& r) {
+  for (test_spec& t : tests) {
+    for (const rubric_convention& c : r.conventions)
+      if (c.by_model) t.model_conventions[c.id] = {c.accept ? 1.0 : 1.0 - c.share, c.title};
+  }
   for (const test_spec& t : tests) {
     if (t.convention.empty()) continue;
     const bool known = std::any_of(r.conventions.begin(), r.conventions.end(),
@@ -122,6 +156,7 @@ void weigh_conventions(std::vector<test_spec>& tests, const rubric& r) {
     if (!known) fail(t.file, "convention", "\"" + t.convention + "\" is not a convention of " + r.file.string());
   }
   for (const rubric_convention& c : r.conventions) {
+    if (c.by_model) continue;
     const rubric_row& row = row_named(r, c.row);
     double own = 0, others = 0;
     size_t own_tests = 0;

@@ -28,12 +28,22 @@ struct rubric_row {
 // proportion to theirs. With "points": 0 (the default of the kit's rubrics for the top-left rule) a
 // solution that follows another consistent rule loses nothing, and a failed test of the
 // convention says why in `feedback`.
+//
+// Or a convention recognised by a model ("share" instead of "row" and "points"): the course
+// skeleton's way of doing a step the kit's handout asks to do otherwise (A3's eye at (0, 0, 10),
+// ...). Its id is a mistake model's (convention_models() in evaluation/mistakes.h); in every test
+// whose models include it, a solution that follows it is scored against the model's output and
+// keeps 1 - share of the test's points (evaluation/conventions.h); with "accept": true it keeps
+// them all.
 struct rubric_convention {
-  std::string id;        // "top-left"
+  std::string id;        // "top-left", "course_eye_position"
   std::string title;     // "the top-left tie rule": what the handout and the feedback call it
-  std::string row;       // the rubric row its tests are in
+  std::string row;       // the rubric row its tests are in (a convention of tests)
   double points = 0;
   std::string feedback;  // said to a student whose solution fails one of its tests
+  bool by_model = false;  // recognised by a model: share and accept apply, row and points do not
+  double share = 0;       // of each test's points, lost by a solution that follows it (0..1)
+  bool accept = false;    // the course accepts it in full: nothing is lost
 };
 
 struct rubric {

@@ -333,8 +333,8 @@ void check_shaded_triangles_input(const checker& c, const test_spec& t) {
   c.integer(c.require(in, "width", "input."), "input.width", 1, 4096);
   c.integer(c.require(in, "height", "input."), "input.height", 1, 4096);
   const json& shader = c.require(in, "shader", "input.");
-  if (shader != "color" && shader != "tex_coords" && shader != "normal")
-    c.fail("input.shader", "expected \"color\", \"tex_coords\" or \"normal\"");
+  if (shader != "color" && shader != "tex_coords" && shader != "normal" && shader != "normal_raw")
+    c.fail("input.shader", "expected \"color\", \"tex_coords\", \"normal\" or \"normal_raw\"");
   const json& tris = c.require(in, "triangles", "input.");
   if (!tris.is_array() || tris.empty()) c.fail("input.triangles", "expected a non-empty list of triangles");
   for (size_t i = 0; i < tris.size(); ++i) {

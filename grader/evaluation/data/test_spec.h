@@ -4,6 +4,7 @@
 // test by adding a file under grader/tests/<assignment>/ (or a folder given with --tests).
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
@@ -43,6 +44,15 @@ struct test_spec {
   // rubric_file.h): its id, and the note a failed test of it adds to its feedback.
   std::string convention;
   std::string convention_note;
+  // The conventions the rubric file recognises by a model (rubric_file.h), by the model's id: the
+  // share of the test's points a solution that follows one keeps (1 when the rubric accepts it),
+  // and what the feedback calls it. Set for every test; the test's mistake models decide where
+  // they apply (evaluation/conventions.h).
+  struct model_convention {
+    double keeps = 1;
+    std::string title;
+  };
+  std::map<std::string, model_convention> model_conventions;
   // A "scene" input: what the driver draws of its scene (read at load time; scene_test_input.h).
   struct scene_drawing {
     bool filled = false;  // filled triangles; false: a wireframe

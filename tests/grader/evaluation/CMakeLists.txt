@@ -6,6 +6,7 @@
 find_package(nlohmann_json 3 REQUIRED)  # imported targets are per directory
 
 add_executable(grader_evaluation_tests
+  convention_tests.cpp
   gzip_file_tests.cpp
   loader_tests.cpp
   metric_tests.cpp
