@@ -78,7 +78,7 @@ std::string rubric_markdown(const rubric& r, const std::vector<test_spec>& tests
     if (c.by_model) {
       md << "A solution that follows " << c.title << " (`" << c.id << "`) is recognised and scored against it: it "
          << (c.accept ? std::string("loses nothing")
-                      : "keeps " + points_text(100 * (1 - c.share)) + "% of each test's points where it shows")
+                      : "keeps at least " + points_text(100 * (1 - c.share)) + "% of each test's points where it shows")
          << " (`conventions` in `grader/rubrics/" << a << ".json`). " << c.feedback << "\n\n";
       continue;
     }
