@@ -77,7 +77,7 @@ grader::evaluation graded_as(const grader::test_spec& t, const std::string& mode
 
 }  // namespace
 
-TEST_CASE("rubric: a convention recognised by a model has a share and may be accepted; the loader checks it",
+TEST_CASE("rubric: a convention recognised by a model has a share and may be accepted, and the loader checks it",
           "[grader][loader][conventions]") {
   const grader::rubric r = load(rubric_with(json::array({eye_convention()})));
   REQUIRE(r.conventions.size() == 1);
