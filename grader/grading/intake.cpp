@@ -24,20 +24,8 @@ bool is_zip(const fs::path& file) {
   return in.gcount() == 4 && magic[0] == 'P' && magic[1] == 'K' && magic[2] == 3 && magic[3] == 4;
 }
 
-// Files an archiver or a desktop adds on its own: not worth listing.
-bool is_noise(const fs::path& relative) {
-  const std::string first = relative.begin()->string();
-  const std::string name = relative.filename().string();
-  return first == "__MACOSX" || name == ".DS_Store" || name == "Thumbs.db" || name.rfind("._", 0) == 0;
-}
-
-struct found_file {
-  fs::path relative;
-  fs::file_status status;
-};
-
-std::vector<found_file> walk(const fs::path& root) {
-  std::vector<found_file> files;
+std::vector<submission_file> walk(const fs::path& root) {
+  std::vector<submission_file> files;
   std::error_code error;
   for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied, error);
        !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
@@ -47,7 +35,7 @@ std::vector<found_file> walk(const fs::path& root) {
     if (files.size() > 10000) throw submission_error("the submission holds more than 10000 files");
   }
   if (error) throw submission_error("cannot read the submission folder: " + error.message());
-  std::sort(files.begin(), files.end(), [](const found_file& a, const found_file& b) {
+  std::sort(files.begin(), files.end(), [](const submission_file& a, const submission_file& b) {
     const auto depth = [](const fs::path& p) { return std::distance(p.begin(), p.end()); };
     if (depth(a.relative) != depth(b.relative)) return depth(a.relative) < depth(b.relative);
     return a.relative < b.relative;
@@ -64,33 +52,68 @@ void copy_regular(const fs::path& from, const fs::path& to) {
 
 }  // namespace
 
-staged_submission intake(const fs::path& submission, const manifest& kit, const assignment_info& assignment,
-                         const fs::path& staging, const fs::path& scratch, const sandbox& box,
-                         const intake_limits& limits) {
+bool is_noise(const fs::path& relative) {
+  const std::string first = relative.begin()->string();
+  const std::string name = relative.filename().string();
+  return first == "__MACOSX" || name == ".DS_Store" || name == "Thumbs.db" || name.rfind("._", 0) == 0;
+}
+
+submission_files open_submission(const fs::path& submission, const manifest& kit, const assignment_info& assignment,
+                                 const fs::path& scratch, const sandbox& box) {
   std::error_code error;
   const fs::file_status status = fs::status(submission, error);
   if (error || !fs::exists(status)) throw std::invalid_argument("no such submission: " + submission.string());
 
-  staged_submission staged;
-  staged.dir = staging;
-  std::vector<found_file> files;
-  fs::path root;
+  submission_files opened;
   if (fs::is_directory(status)) {
-    root = overlay_sample(submission, kit, assignment, scratch / "overlaid", staged.notes);
-    files = walk(root);
+    opened.root = overlay_sample(submission, kit, assignment, scratch / "overlaid", opened.notes);
+    opened.files = walk(opened.root);
   } else if (fs::is_regular_file(status) && is_zip(submission)) {
-    root = scratch / "unzipped";
-    fs::create_directories(root);
-    ::chmod(root.c_str(), 0755);
-    extract_zip(submission, root, box);
-    files = walk(root);
+    opened.root = scratch / "unzipped";
+    fs::create_directories(opened.root);
+    ::chmod(opened.root.c_str(), 0755);
+    extract_zip(submission, opened.root, box);
+    opened.files = walk(opened.root);
   } else if (fs::is_regular_file(status)) {
-    root = submission.parent_path();
-    files.push_back({submission.filename(), fs::symlink_status(submission)});
+    opened.root = submission.parent_path();
+    opened.files.push_back({submission.filename(), fs::symlink_status(submission)});
   } else {
     throw submission_error(submission.filename().string() + " is neither a folder, a .zip nor a source file");
   }
+  return opened;
+}
 
+std::optional<std::string> take_submission_file(const submission_files& opened, const submission_file& f,
+                                                const fs::path& target, const intake_limits& limits) {
+  if (!fs::is_regular_file(f.status)) return f.relative.string() + " is a symbolic link or not a regular file; it was ignored";
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(opened.root / f.relative, error);
+  if (error || size > limits.task_file_bytes) {
+    return f.relative.string() + " is larger than " + std::to_string(limits.task_file_bytes >> 10) + " KiB; it was ignored";
+  }
+  copy_regular(opened.root / f.relative, target);
+  return std::nullopt;
+}
+
+void list_unknown_files(const submission_files& opened, const std::vector<bool>& used, const intake_limits& limits,
+                        staged_submission& staged) {
+  size_t listed = 0;
+  for (size_t i = 0; i < opened.files.size(); ++i) {
+    if (used[i] || is_noise(opened.files[i].relative)) continue;
+    if (listed++ < limits.listed_unknown) staged.unknown_files.push_back(opened.files[i].relative.string());
+  }
+  if (listed > limits.listed_unknown) {
+    staged.unknown_files.push_back("... and " + std::to_string(listed - limits.listed_unknown) + " more");
+  }
+}
+
+staged_submission stage_task_files(const submission_files& opened, const manifest& kit,
+                                   const assignment_info& assignment, const fs::path& staging,
+                                   const intake_limits& limits) {
+  staged_submission staged;
+  staged.dir = staging;
+  staged.notes = opened.notes;
+  const std::vector<submission_file>& files = opened.files;
   std::vector<bool> used(files.size(), false);
   for (const task_file& task : assignment.tasks) {
     std::vector<size_t> candidates;
@@ -100,7 +123,7 @@ staged_submission intake(const fs::path& submission, const manifest& kit, const 
     const fs::path target = staging / task.file;
     bool taken = false;
     for (size_t i : candidates) {
-      const found_file& f = files[i];
+      const submission_file& f = files[i];
       used[i] = true;
       if (taken) {
         staged.notes.push_back(f.relative.string() + ": another copy of " + task.file + " was used (" + task.file +
@@ -108,19 +131,12 @@ staged_submission intake(const fs::path& submission, const manifest& kit, const 
         staged.unknown_files.push_back(f.relative.string());
         continue;
       }
-      if (!fs::is_regular_file(f.status)) {
-        staged.notes.push_back(f.relative.string() + " is a symbolic link or not a regular file; it was ignored");
+      const std::optional<std::string> refused = take_submission_file(opened, f, target, limits);
+      if (refused) {
+        staged.notes.push_back(*refused);
         staged.unknown_files.push_back(f.relative.string());
         continue;
       }
-      const std::uintmax_t size = fs::file_size(root / f.relative, error);
-      if (error || size > limits.task_file_bytes) {
-        staged.notes.push_back(f.relative.string() + " is larger than " + std::to_string(limits.task_file_bytes >> 10) +
-                               " KiB; it was ignored");
-        staged.unknown_files.push_back(f.relative.string());
-        continue;
-      }
-      copy_regular(root / f.relative, target);
       taken = true;
     }
     if (!taken) {
@@ -129,15 +145,14 @@ staged_submission intake(const fs::path& submission, const manifest& kit, const 
     }
     staged.from_submission[task.file] = taken;
   }
-  size_t listed = 0;
-  for (size_t i = 0; i < files.size(); ++i) {
-    if (used[i] || is_noise(files[i].relative)) continue;
-    if (listed++ < limits.listed_unknown) staged.unknown_files.push_back(files[i].relative.string());
-  }
-  if (listed > limits.listed_unknown) {
-    staged.unknown_files.push_back("... and " + std::to_string(listed - limits.listed_unknown) + " more");
-  }
+  list_unknown_files(opened, used, limits, staged);
   return staged;
+}
+
+staged_submission intake(const fs::path& submission, const manifest& kit, const assignment_info& assignment,
+                         const fs::path& staging, const fs::path& scratch, const sandbox& box,
+                         const intake_limits& limits) {
+  return stage_task_files(open_submission(submission, kit, assignment, scratch, box), kit, assignment, staging, limits);
 }
 
 }  // namespace grader
