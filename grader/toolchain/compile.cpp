@@ -114,7 +114,8 @@ toolchain make_toolchain(const manifest& kit) {
 }
 
 build_step compile_student(const toolchain& tools, const kit_headers& headers, const fs::path& staging,
-                           const std::string& file, const fs::path& object_dir, const sandbox& box) {
+                           const std::string& file, const fs::path& object_dir, const sandbox& box,
+                           const std::vector<std::string>& extra_flags) {
   const sandbox_mount src{staging, "/src", false};
   const sandbox_mount kit{headers.dir, "/kit", false};
   const sandbox_mount obj{object_dir, "/obj", true};
@@ -123,6 +124,7 @@ build_step compile_student(const toolchain& tools, const kit_headers& headers, c
   sandbox_request request;
   request.argv = {tools.compiler};
   request.argv.insert(request.argv.end(), tools.flags.begin(), tools.flags.end());
+  request.argv.insert(request.argv.end(), extra_flags.begin(), extra_flags.end());
   const std::vector<std::string> includes =
       include_flags(headers, box.visible(kit), pch_for(headers.pchs, staging / file));
   request.argv.insert(request.argv.end(), includes.begin(), includes.end());

@@ -41,10 +41,12 @@ struct build_step {
   double wall_s = 0;
 };
 
-// /src/<file> -> <object_dir>/<file>.o. Rejects an object whose dependencies include anything
-// outside /src, /kit and /usr (a second line of defence when bubblewrap is not available).
+// /src/<file> -> <object_dir>/<file>.o, with `extra_flags` after the kit's. Rejects an object
+// whose dependencies include anything outside /src, /kit and /usr (a second line of defence when
+// bubblewrap is not available).
 build_step compile_student(const toolchain& tools, const kit_headers& headers, const std::filesystem::path& staging,
-                           const std::string& file, const std::filesystem::path& object_dir, const sandbox& box);
+                           const std::string& file, const std::filesystem::path& object_dir, const sandbox& box,
+                           const std::vector<std::string>& extra_flags = {});
 
 // A trusted source (reference, driver) with the kit's headers plus extra include folders, and
 // flags after the kit's.

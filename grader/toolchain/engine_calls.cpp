@@ -16,29 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Whether a mangled name is an entity of namespace rst (the engine's and the course's namespace):
-// _ZN3rst..., const members _ZNK3rst..., and the special names of its entities (vtable _ZTV,
-// typeinfo _ZTI and its name _ZTS, guard variables _ZGV, local entities _ZZ).
-bool in_namespace_rst(const std::string& m) {
-  if (m.rfind("_Z", 0) != 0) return false;
-  size_t i = 2;
-  while (m.compare(i, 2, "TV") == 0 || m.compare(i, 2, "TT") == 0 || m.compare(i, 2, "TI") == 0 ||
-         m.compare(i, 2, "TS") == 0 || m.compare(i, 2, "GV") == 0)
-    i += 2;
-  while (i < m.size() && m[i] == 'Z') ++i;
-  if (i >= m.size() || m[i] != 'N') return false;
-  ++i;
-  while (i < m.size() && (m[i] == 'r' || m[i] == 'V' || m[i] == 'K' || m[i] == 'R' || m[i] == 'O')) ++i;
-  return m.compare(i, 4, "3rst") == 0;
-}
-
-std::string demangled(const std::string& name) {
-  int status = 0;
-  const std::unique_ptr<char, void (*)(void*)> text(abi::__cxa_demangle(name.c_str(), nullptr, nullptr, &status),
-                                                     std::free);
-  return status == 0 && text ? std::string(text.get()) : name;
-}
-
 // Every definition, strong or weak.
 std::set<std::string> definitions(const object_symbols& s) {
   std::set<std::string> all = s.defined;
@@ -62,6 +39,26 @@ fs::path write_probe(const fs::path& folder, const fs::path& probe_dir, const st
 }
 
 }  // namespace
+
+bool in_namespace_rst(const std::string& m) {
+  if (m.rfind("_Z", 0) != 0) return false;
+  size_t i = 2;
+  while (m.compare(i, 2, "TV") == 0 || m.compare(i, 2, "TT") == 0 || m.compare(i, 2, "TI") == 0 ||
+         m.compare(i, 2, "TS") == 0 || m.compare(i, 2, "GV") == 0)
+    i += 2;
+  while (i < m.size() && m[i] == 'Z') ++i;
+  if (i >= m.size() || m[i] != 'N') return false;
+  ++i;
+  while (i < m.size() && (m[i] == 'r' || m[i] == 'V' || m[i] == 'K' || m[i] == 'R' || m[i] == 'O')) ++i;
+  return m.compare(i, 4, "3rst") == 0;
+}
+
+std::string demangled(const std::string& name) {
+  int status = 0;
+  const std::unique_ptr<char, void (*)(void*)> text(abi::__cxa_demangle(name.c_str(), nullptr, nullptr, &status),
+                                                     std::free);
+  return status == 0 && text ? std::string(text.get()) : name;
+}
 
 void to_json(nlohmann::json& j, const engine_symbols& e) { j = {{"folder_of", e.folder_of}, {"strong", e.strong}}; }
 

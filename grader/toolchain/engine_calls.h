@@ -26,6 +26,14 @@
 
 namespace grader {
 
+// Whether a mangled name is an entity of namespace rst (the engine's and the course's namespace):
+// _ZN3rst..., const members _ZNK3rst..., and the special names of its entities (vtable _ZTV,
+// typeinfo _ZTI and its name _ZTS, guard variables _ZGV, local entities _ZZ).
+bool in_namespace_rst(const std::string& mangled);
+
+// The name as written in C++ (the mangled name when it cannot be demangled).
+std::string demangled(const std::string& mangled);
+
 struct engine_symbols {
   std::map<std::string, std::string> folder_of;  // mangled name -> "framework/exact"
   std::set<std::string> strong;                  // those an engine archive defines strongly
