@@ -1,5 +1,5 @@
 // build/bin/grader: grades submissions of the kit's assignments (docs/instructors/grader.md).
-//   grader grade <assignment> <submission> [--out DIR] [--tests DIR]... [--jobs N] [--format F]
+//   grader grade <assignment> <submission> [--out DIR] [--tests DIR]... [--jobs N] [--format F] [--layout L]
 //   grader batch <assignment> <folder> --out DIR [--jobs N] [--force] [--tests DIR]...
 //   grader reference <assignment> [--tests DIR]...
 //   grader list [<assignment> [--tests DIR]...]
@@ -38,6 +38,7 @@ struct command_line {
   int jobs = 1, count = 20;
   bool force = false;
   std::string format = "gradescope";
+  std::string layout = "auto";
   test_selection graded;
   std::string handout;
   bool check = false;
@@ -63,6 +64,11 @@ void add_grading_commands(CLI::App& app, command_line& c) {
   add_selection(c.grade, c.graded);
   c.grade->add_option("--format", c.format, "results.json for gradescope or prairielearn")
       ->check(CLI::IsMember({"gradescope", "prairielearn"}))
+      ->capture_default_str();
+  c.grade->add_option("--layout", c.layout,
+                      "Read the submission as the kit's task files (kit) or the GAMES101 skeleton's own files "
+                      "(course: main.cpp, rasterizer.cpp/.hpp, Triangle.cpp/.hpp); auto recognises them")
+      ->check(CLI::IsMember({"auto", "course", "kit"}))
       ->capture_default_str();
 
   c.batch = app.add_subcommand("batch", "Grade every submission in a folder, resumably");
@@ -136,8 +142,9 @@ int dispatch_sandboxed(const manifest& kit, command_line& c, const std::vector<f
   const sandbox& box = checked_sandbox(kit, std::cerr);
   if (*c.grade) {
     const results_format format = c.format == "prairielearn" ? results_format::prairielearn : results_format::gradescope;
-    return run_grade(kit, {assignment, c.submission, c.out_dir, extra, c.graded, c.jobs, format}, box, std::cout,
-                     std::cerr);
+    return run_grade(kit, {assignment, c.submission, c.out_dir, extra, c.graded, c.jobs, format,
+                           parse_layout_choice(c.layout)},
+                     box, std::cout, std::cerr);
   }
   if (*c.batch) return run_batch(kit, {assignment, c.folder, c.out_dir, c.jobs, c.force, extra, c.graded}, box, std::cout, std::cerr);
   if (*c.reference) return run_reference(kit, assignment, extra, c.jobs, box, std::cout, std::cerr);

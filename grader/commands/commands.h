@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/manifest.h"
+#include "grading/course_layout.h"
 #include "grading/test_selection.h"
 #include "results/results_file.h"
 #include "sandbox/sandbox.h"
@@ -43,6 +44,7 @@ struct grade_options {
   test_selection selection;  // --task, --test
   int jobs = 1;
   results_format format = results_format::gradescope;
+  layout_choice layout = layout_choice::automatic;  // --layout: the kit's task files or the course's own
 };
 
 // grader grade <assignment> <submission>: results.json, report.html and images/ in options.out,

@@ -10,8 +10,13 @@ int run_grade(const manifest& kit, const grade_options& options, const sandbox& 
   const std::string& a = options.assignment;
   if (!std::filesystem::exists(options.submission))
     throw std::invalid_argument("no such submission: " + options.submission.string());
-  const grading_context context = prepare_grading(kit, a, options.extra_test_dirs, options.jobs, box, &log,
-                                                  selection_filter(options.selection, kit, a, options.extra_test_dirs));
+  if (options.layout == layout_choice::course && !course_layout_supported(kit, a)) {
+    throw std::invalid_argument("--layout course: " + a + " is not read in the course layout" +
+                                (kit.has_reference ? " (so far a1 only)" : " by the student kit"));
+  }
+  grading_context context = prepare_grading(kit, a, options.extra_test_dirs, options.jobs, box, &log,
+                                            selection_filter(options.selection, kit, a, options.extra_test_dirs));
+  context.layout = options.layout;
   const std::unique_ptr<temp_dir> work = make_work_dir();
   const grading_result r = grade_into(context, options.submission, options.submission.string(), options.out,
                                       work->path(), options.jobs, options.format);

@@ -2,6 +2,8 @@
 # side built once and cached, the student's compile, the link plan, the sandboxed runs and the
 # trusted evaluation, into results (results/).
 add_library(grader_grading STATIC
+  course_build.cpp
+  course_layout.cpp
   grade.cpp
   grading_context.cpp
   intake.cpp

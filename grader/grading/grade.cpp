@@ -10,6 +10,8 @@
 
 #include "common/atomic_file.h"
 #include "common/temp_dir.h"
+#include "course_build.h"
+#include "course_layout.h"
 #include "intake.h"
 #include "link_plan.h"
 #include "results/likeliest_mistake.h"
@@ -51,7 +53,13 @@ std::optional<staged_submission> take_in(const grading_context& context, const f
   make_folder(scratch);
   staged_submission staged;
   try {
-    staged = intake(submission, *context.kit, *context.assignment, staging, scratch, *context.box);
+    const submission_files opened = open_submission(submission, *context.kit, *context.assignment, scratch, *context.box);
+    const course_recognition course = recognise_course_layout(opened, *context.assignment);
+    if (read_as_course(context.layout, course, *context.kit, *context.assignment)) {
+      staged = stage_course_files(opened, course, *context.assignment, staging);
+    } else {
+      staged = stage_task_files(opened, *context.kit, *context.assignment, staging);
+    }
   } catch (const submission_error& e) {
     result.unreadable = e.what();
     result.build_log = "The submission could not be read: " + result.unreadable;
@@ -60,6 +68,8 @@ std::optional<staged_submission> take_in(const grading_context& context, const f
   }
   result.unknown_files = staged.unknown_files;
   result.missing_files = staged.missing_files;
+  result.layout_line = staged.layout_line;
+  if (!staged.layout_line.empty()) result.build_log += staged.layout_line + "\n";
   for (const std::string& note : staged.notes) result.build_log += "Submission: " + note + "\n";
   return staged;
 }
@@ -141,12 +151,15 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   grading_result result = empty_result(context, label);
   temp_dir work(work_base, "grade-");
   stage_times stages;
-  if (!take_in(context, submission, work.path(), result)) {
+  const std::optional<staged_submission> staged = take_in(context, submission, work.path(), result);
+  if (!staged) {
     result.execution_time = seconds_since(start);
     return result;
   }
   stages.intake = seconds_since(start);
-  const student_build build = build_student_files(context, work.path() / "src", work.path(), jobs, result.build_log);
+  const student_build build =
+      staged->course_layout ? build_course_files(context, staged->dir, work.path(), jobs, result.build_log)
+                            : build_student_files(context, staged->dir, work.path(), jobs, result.build_log);
   stages.compiled = seconds_since(start);
   link_plan plan = plan_variants(context, build);
   const bool linked = link_variants(plan, context, build, work.path(), jobs, result.build_log);
@@ -157,7 +170,8 @@ grading_result grade_submission(const grading_context& context, const fs::path& 
   const std::vector<test_batch> batches = plan_batches(context, runnable_of, jobs);
   const batch_times times = run_batches(context, plan, batches, work.path(), image_dir, jobs, result);
   settle_mistakes(result.tests);
-  forget_mistakes_of_stubs(result.tests, stub_files(context, work.path() / "src"));
+  // In the course layout no task file is a stub: a task whose function is missing is not graded.
+  if (!staged->course_layout) forget_mistakes_of_stubs(result.tests, stub_files(context, staged->dir));
   result.execution_time = seconds_since(start);
   if (std::getenv("GRADER_TIMING")) print_timing(label, result, stages, build, plan, times);
   return result;

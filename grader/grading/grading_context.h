@@ -13,6 +13,7 @@
 #include "evaluation/evaluation.h"
 #include "evaluation/data/test_spec.h"
 #include "common/manifest.h"
+#include "course_layout.h"
 #include "reference_cache.h"
 #include "sandbox/sandbox.h"
 #include "toolchain/compile.h"
@@ -35,6 +36,7 @@ struct grading_context {
   toolchain tools;
   reference_build reference;
   std::vector<prepared_test> tests;
+  layout_choice layout = layout_choice::automatic;  // how submissions are read (grader grade --layout)
 };
 
 // The assignment's tests: grader/tests/<a>/ (when it exists) plus the extra folders, in that order,

@@ -151,7 +151,12 @@ std::optional<std::string> why_not_run(const variant& v, const student_build& bu
     std::string text;
     for (const std::string& f : v.files) {
       const build_step& step = build.compiled.at(f);
-      if (!step.ok) text += "Your " + f + " does not compile, so this test could not run:\n" + step.log;
+      const auto why = build.not_gradable.find(f);
+      if (why != build.not_gradable.end()) {
+        text += why->second;
+      } else if (!step.ok) {
+        text += "Your " + f + " does not compile, so this test could not run:\n" + step.log;
+      }
     }
     if (text.empty() && in_kit) {
       text = "This test could not run: the kit links your own files for the tasks a test does not name (the "

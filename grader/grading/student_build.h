@@ -36,6 +36,9 @@ struct student_build {
   // In the kit: the task files a variant links that the student's tests do not name, when one of
   // them does not compile (every test then fails, saying so).
   std::string kit_link_failures;
+  // In the course layout (course_build.h): the task files whose function cannot be graded, and why
+  // (their compiled step is not ok).
+  std::map<std::string, std::string> not_gradable;
   bool ok = true;  // every file compiled
 
   std::filesystem::path object(const std::string& file) const { return objects / file / (file + ".o"); }

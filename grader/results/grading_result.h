@@ -31,6 +31,7 @@ struct grading_result {
   std::string submission;                  // as given on the command line
   std::vector<std::string> unknown_files;  // in the submission, ignored
   std::vector<std::string> missing_files;  // task files not in it: the untouched stub was used
+  std::string layout_line;                 // the submission's layout, when not the kit's (course_layout.h)
   std::string build_log;                   // compiler output (trimmed)
   std::string unreadable;                  // why the submission could not be read (empty when it was)
   bool build_ok = false;

@@ -13,6 +13,7 @@ void print_result_table(std::ostream& os, const grading_result& r, const assignm
                         const std::filesystem::path& out) {
   const std::vector<std::string> numbers = test_numbers(r, a);
   const double score = total_score(r), max = max_points(r);
+  if (!r.layout_line.empty()) os << r.layout_line << "\n";
   for (size_t i = 0; i < r.tests.size(); ++i) {
     const test_result& t = r.tests[i];
     os << std::left << std::setw(6) << numbers[i] << std::right << std::setw(6) << score_text(t.score) << " / "
