@@ -1,9 +1,10 @@
 # Whole gradings through build/bin/grader (label "grader"): hostile submissions, the samples,
-# the integrity of the reference cache and the link plan, batch resume.
+# the integrity of the reference cache and the link plan, batch resume, submissions in the course's
+# own layout (fixtures in course_layout/).
 find_package(nlohmann_json 3 REQUIRED)  # imported targets are per directory
 
 # Whole gradings through build/bin/grader.
-add_executable(grader_grading_tests grading_tests.cpp grading_helpers.cpp ../results/gradescope_schema.cpp
+add_executable(grader_grading_tests grading_tests.cpp grading_helpers.cpp course_layout_tests.cpp ../results/gradescope_schema.cpp
   ../results/prairielearn_schema.cpp integrity_cache_tests.cpp integrity_descriptor_tests.cpp integrity_limits_tests.cpp
   integrity_link_tests.cpp integrity_measure_tests.cpp integrity_mode_tests.cpp student_api_tests.cpp ../grading/test_zip.cpp)
 target_include_directories(grader_grading_tests PRIVATE ../results ../grading)
