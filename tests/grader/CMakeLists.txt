@@ -1,7 +1,7 @@
 # Tests of the grader (label "grader"), in folders after grader/'s: evaluation/ (test files,
-# metrics, the reference's full marks), sandbox/, grading/ (intake, zips) and results/ (the
-# formats of what the grader writes) make grader_cli_tests; cli/ holds the whole gradings through
-# build/bin/grader (grader_grading_tests).
+# metrics, the reference's full marks), sandbox/, grading/ (intake, zips), toolchain/ (functions
+# extracted alone) and results/ (the formats of what the grader writes) make grader_cli_tests;
+# cli/ holds the whole gradings through build/bin/grader (grader_grading_tests).
 find_package(nlohmann_json 3 REQUIRED)  # imported targets are per directory
 
 # A program that misbehaves on purpose. Built without the sanitizers, whose shadow memory would
@@ -12,7 +12,7 @@ target_link_options(hostile_program PRIVATE -fno-sanitize=all)
 target_link_libraries(hostile_program PRIVATE nlohmann_json::nlohmann_json)
 
 # The grader's pieces: the sandbox against hostile programs, batches of runs and their limits,
-# intake and zips, results.json against Gradescope's and PrairieLearn's formats, report,
+# intake and zips, functions extracted from an object alone, results.json against Gradescope's and PrairieLearn's formats, report,
 # gradebook, atomic writes.
 add_executable(grader_cli_tests
   sandbox/driver_batch_tests.cpp
@@ -20,6 +20,7 @@ add_executable(grader_cli_tests
   sandbox/sandbox_tests.cpp
   grading/intake_tests.cpp
   grading/test_zip.cpp
+  toolchain/extract_functions_tests.cpp
   results/gradescope_schema.cpp
   results/output_tests.cpp
   results/prairielearn_schema.cpp)
