@@ -66,7 +66,7 @@ void not_gradable(student_build& b, const std::string& task_file, const std::str
   b.not_gradable[task_file] = why;
 }
 
-// One task's function into its task file's object, or why it cannot be graded.
+// One task's function into its task file's object, with its symbols, or why it cannot be.
 void extract_task(student_build& b, const grading_context& context, const course_task& task,
                   const compiled_source& source, build_step& step, object_symbols& symbols, std::string& why) {
   const auto reference = context.reference.task_symbols.find(context.assignment->name + "/" + task.task_file);
@@ -94,17 +94,29 @@ void extract_task(student_build& b, const grading_context& context, const course
   } catch (const std::exception& e) {
     why = "The grader could not read the symbol table of " + task.name + " taken out of your " + task.source + ": " +
           e.what() + "\n";
-    return;
+  }
+}
+
+// Why an extracted function cannot be linked with the kit's objects: a call into the engine
+// (toolchain/engine_calls.h: its tests earn nothing, as in the kit's layout, the feedback naming
+// the function rather than the kit's task file), or, short of that, into the student's own
+// classes, which the kit's of the same names would stand in for. Empty when it can.
+std::string why_not_linked(const grading_context& context, const course_task& task, const object_symbols& symbols,
+                           std::string& build_log) {
+  const std::vector<engine_call> calls = engine_calls(symbols, context.reference.engine);
+  if (!calls.empty()) {
+    const std::string text = engine_calls_text(task.name + " (" + task.source + ")", calls);
+    build_log += text;
+    return text;
   }
   const std::vector<std::string> own = own_class_references(symbols);
-  if (!own.empty()) {
-    std::string names;
-    for (const std::string& name : own) names += (names.empty() ? "" : ", ") + name;
-    why = "Your " + task.name + " calls " + names + ", of your own classes, which " + task.source +
-          " does not define: in the course layout a task's function is graded alone, with the kit's classes "
-          "(which bear the same names), so this test could not run. Keep the function free of the "
-          "rasterizer's and the triangle's members.\n";
-  }
+  if (own.empty()) return "";
+  std::string names;
+  for (const std::string& name : own) names += (names.empty() ? "" : ", ") + name;
+  return "Your " + task.name + " calls " + names + ", of your own classes, which " + task.source +
+         " does not define: in the course layout a task's function is graded alone, with the kit's classes "
+         "(which bear the same names), so this test could not run. Keep the function free of the "
+         "rasterizer's and the triangle's members.\n";
 }
 
 }  // namespace
@@ -146,12 +158,12 @@ student_build build_course_files(const grading_context& context, const fs::path&
       not_gradable(b, file, why[i]);
       continue;
     }
-    b.compiled[file] = steps[i];
-    std::vector<engine_call> calls = engine_calls(symbols[i], context.reference.engine);
-    if (!calls.empty()) {
-      build_log += engine_calls_text(tasks.graded[i].name + " (" + tasks.graded[i].source + ")", calls);
-      b.engine_uses[file] = std::move(calls);
+    const std::string refused = why_not_linked(context, tasks.graded[i], symbols[i], build_log);
+    if (!refused.empty()) {
+      not_gradable(b, file, refused);
+      continue;
     }
+    b.compiled[file] = steps[i];
     b.symbols[file] = std::move(symbols[i]);
   }
   for (const auto& [file, reason] : tasks.not_graded) not_gradable(b, file, reason + "\n");

@@ -4,7 +4,6 @@
 #include <fstream>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 namespace grader {
@@ -22,11 +21,13 @@ bool is_source_or_header(const fs::path& file) {
   return extensions.count(file.extension().string()) > 0;
 }
 
-std::string text_of(const fs::path& file) {
+// Its first `max_bytes` (a larger main.cpp is refused at staging anyway).
+std::string text_of(const fs::path& file, std::size_t max_bytes) {
   std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string text(max_bytes, '\0');
+  in.read(text.data(), std::streamsize(max_bytes));
+  text.resize(std::size_t(in.gcount()));
+  return text;
 }
 
 // Whether `source` defines a function `name` returning a matrix (Matrix4f, Eigen::Matrix4f): a
@@ -95,7 +96,7 @@ course_recognition recognise_course_layout(const submission_files& opened, const
     found.folder = folder;
     for (const std::string& name : course_files)
       if (names.count(name)) found.files.push_back(name);
-    const std::string main_text = text_of(opened.root / folder / "main.cpp");
+    const std::string main_text = text_of(opened.root / folder / "main.cpp", intake_limits{}.task_file_bytes);
     for (const course_task& task : course_tasks_of(assignment.name).graded) {
       if (defines_matrix_function(main_text, task.name)) found.functions.push_back(task.name);
     }

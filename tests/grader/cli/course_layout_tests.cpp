@@ -2,9 +2,9 @@
 // fixtures in course_layout/a1/ (written here from the course's API names; a mistake fixture
 // holds only the file it changes and is graded overlaid on correct/): recognised and said so on
 // the first line; scored test by test as the kit-layout sample of the same logic
-// (grader/samples/a1/), with the same mistake names; a function left out scores 0 naming it; a
-// main.cpp that does not compile gets the compiler's errors and 0; --layout kit reads the folder
-// as the kit's layout, as before.
+// (grader/samples/a1/), with the same mistake names; a function left out scores 0 naming it; one
+// through the engine earns nothing; a main.cpp that does not compile gets the compiler's errors
+// and 0; --layout kit reads the folder as the kit's layout, as before.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -111,6 +111,48 @@ TEST_CASE("course layout: a function left out of main.cpp scores 0 on its tests,
       CHECK(output.find("Your main.cpp defines no Eigen::Matrix4f get_rotation(Eigen::Vector3f axis, float angle)") !=
             std::string::npos);
     } else if (!is_a1t4(t)) {
+      CHECK(t["status"] == "passed");
+    }
+  }
+}
+
+TEST_CASE("course layout: a function through the engine, declared by hand, earns nothing, as in the kit's layout",
+          "[grading][slow][course_layout][no_asan]") {
+  grader::temp_dir dir("course-layout-test-");
+  const fs::path submission = course_submission(dir.path(), "correct");
+  std::string main_cpp = grader::read_file(submission / "main.cpp");
+  const std::string projection = "    projection = ortho_scale * ortho_translate * persp_to_ortho;\n";
+  const size_t at = main_cpp.find(projection), function = main_cpp.find("Eigen::Matrix4f get_projection_matrix(");
+  REQUIRE(at != std::string::npos);
+  REQUIRE(function != std::string::npos);
+  // The scene code's projection (framework/scene/), as student_api_tests.cpp declares it by hand.
+  main_cpp.replace(at, projection.size(),
+                   "    rst::camera c;\n    c.fov_y_degrees = eye_fov;\n    c.near = zNear;\n    c.far = zFar;\n"
+                   "    projection = rst::projection_matrix(c, aspect_ratio);\n");
+  main_cpp.insert(function, R"(namespace rst {
+struct camera {
+  Eigen::Vector3f eye{0, 0, 5};
+  Eigen::Vector3f target{0, 0, 0};
+  Eigen::Vector3f up{0, 1, 0};
+  float fov_y_degrees = 45;
+  float near = 0.1f;
+  float far = 50;
+};
+Eigen::Matrix4f projection_matrix(const camera& c, float aspect_ratio);
+}  // namespace rst
+
+)");
+  std::ofstream(submission / "main.cpp") << main_cpp;
+  const graded g = grade("a1", submission, dir.path() / "out", {}, {"--test", "a1t2-course", "--test", "a1t1-20"});
+  for (const json& t : g.results["tests"]) {
+    const std::string name = t["name"], output = t["output"];
+    INFO(name << ":\n" << output);
+    if (name.rfind("A1T2", 0) == 0) {
+      CHECK(t["score"] == 0);
+      CHECK(output.find("Your get_projection_matrix (main.cpp) uses rst::projection_matrix(rst::camera const&, float)") !=
+            std::string::npos);
+      CHECK(output.find("the kit's engine") != std::string::npos);
+    } else {
       CHECK(t["status"] == "passed");
     }
   }
