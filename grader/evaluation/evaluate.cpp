@@ -138,13 +138,31 @@ std::optional<driver_output> mistake_output(const test_spec& test, const std::ve
   return model;
 }
 
+// Whether the test can tell the model's output from the right answer at all.
+bool tells_apart(const test_spec& test, const mistake_model& m, const driver_output& model, const driver_output& e,
+                 const coverage_map& map) {
+  return credit(compare(test, model, e, &map, false, m.in_depth).errors, test.metric) < 1;
+}
+
+// The errors of y against model m's output, as the test counts them: a model run by the reference
+// is judged by its own geometry (a coverage test classifies its samples again; a boolean test run
+// on moved points is uncertain where those points lie on an edge).
+double errors_against_model(const test_spec& test, const mistake_model& m, const driver_output& y,
+                            const driver_output& model, const coverage_map& map, bool from_reference) {
+  const coverage_map model_map = test.metric.kind == "coverage" && from_reference
+                                     ? classify_for(test, geometry_of(m.input, model), *model.image)
+                                     : coverage_map{};
+  test_spec judged = test;
+  if (from_reference && test.metric.kind == "boolean") judged.input = m.input;
+  return compare(judged, y, model, from_reference ? &model_map : &map, from_reference, m.in_depth).errors;
+}
+
 // The mistakes whose models the student's output matches best (within full credit), equally well,
 // in the models' order; empty when none does. Of a blank output, the blank models go to `blank`.
 std::vector<const mistake_model*> closest_mistakes(const test_spec& test, const driver_output& y, const driver_output& e,
                                      const coverage_map& map, const std::vector<mistake_model>& mistakes,
                                      const std::vector<std::filesystem::path>& mistake_outs, std::string& message,
                                      std::vector<const mistake_model*>& blank) {
-  const bool coverage = test.metric.kind == "coverage";
   const bool blank_output = empty_output(y) && !empty_output(e);
   double best = 0;
   std::vector<const mistake_model*> named;
@@ -158,16 +176,8 @@ std::vector<const mistake_model*> closest_mistakes(const test_spec& test, const 
       continue;
     }
     // A model that the test cannot tell from the right answer names nothing.
-    const bool depth = mistakes[i].in_depth;
-    if (credit(compare(test, *model, e, &map, false, depth).errors, test.metric) >= 1) continue;
-    const coverage_map model_map = coverage && from_reference
-                                       ? classify_for(test, geometry_of(mistakes[i].input, *model), *model->image)
-                                       : coverage_map{};
-    // A boolean model run on moved points is uncertain where those points lie on an edge.
-    test_spec judged = test;
-    if (from_reference && test.metric.kind == "boolean") judged.input = mistakes[i].input;
-    const double errors =
-        compare(judged, y, *model, from_reference ? &model_map : &map, from_reference, depth).errors;
+    if (!tells_apart(test, mistakes[i], *model, e, map)) continue;
+    const double errors = errors_against_model(test, mistakes[i], y, *model, map, from_reference);
     if (errors > test.metric.full_credit_at || (!named.empty() && errors > best)) continue;
     if (!named.empty() && errors < best) named.clear();
     named.push_back(&mistakes[i]);
@@ -190,9 +200,9 @@ std::string apply_model_conventions(evaluation& ev, const test_spec& test, const
     if (c == test.model_conventions.end()) continue;
     bool from_reference = false;
     const std::optional<driver_output> model = mistake_output(test, mistakes, mistake_outs, i, e, from_reference, message);
-    if (!model || empty_output(*model)) continue;
-    if (credit(compare(test, *model, e, &map, false, false).errors, test.metric) >= 1) continue;
-    const double against = credit(compare(test, y, *model, &map, false, false).errors, test.metric);
+    if (!model || empty_output(*model) || !tells_apart(test, mistakes[i], *model, e, map)) continue;
+    const double against =
+        credit(errors_against_model(test, mistakes[i], y, *model, map, from_reference), test.metric);
     if (against * c->second.keeps > best + 1e-12) {
       best = against * c->second.keeps;
       best_credit = against;

@@ -79,8 +79,10 @@ const char* const kInsideAddsHalf =
     "insideTriangle(x, y, v) takes the sample point itself (rasterize_triangle passes the centre x + 0.5, "
     "y + 0.5, and MSAA passes each sample): test (x, y) as given.";
 const char* const kDepthReversed =
-    "This is the picture with the depth order inverted: the farther triangle wins. In this kit smaller depth is "
-    "closer and the depth buffer starts at +inf: draw when depth < depth_buf[get_index(x, y)].";
+    "This is the picture with the depth order inverted: the farther triangle wins. It is what the course "
+    "skeleton's convention gives here: its viewport stores the near plane as the larger depth, so its solutions "
+    "negate z or compare the other way. In this kit smaller depth is closer and the depth buffer starts at +inf: "
+    "draw when depth < depth_buf[get_index(x, y)], with the depth as interpolated.";
 const char* const kNoDepthTest =
     "This is the picture with no depth test: every covered pixel is written, so where triangles overlap the one "
     "drawn last wins, whichever is nearer. Compare before you write: draw only when depth < "
@@ -552,8 +554,8 @@ void add_filled_scene_mistakes(const test_spec& t, std::vector<mistake_model>& o
 }  // namespace
 
 const std::vector<std::string>& convention_models() {
-  static const std::vector<std::string> ids{"ambient_per_light", "course_eye_position", "course_tangent",
-                                            "course_displacement_height"};
+  static const std::vector<std::string> ids{"depth_reversed", "ambient_per_light", "course_eye_position",
+                                            "course_tangent", "course_displacement_height"};
   return ids;
 }
 
