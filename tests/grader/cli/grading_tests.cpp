@@ -219,6 +219,8 @@ TEST_CASE("grading: the bundled samples score as their READMEs say", "[grading][
       const std::string sample = entry.path().filename().string();
       INFO(a << "/" << sample);
       const promise p = read_promise(entry.path() / "README.md", ids);
+      // A correct solution (correct/, correct_*) keeps full marks: what it loses carries no points.
+      if (sample.rfind("correct", 0) == 0) CHECK((p.loses_nothing || p.full_marks));
       grader::temp_dir dir("grading-test-");
       const graded g = grade(a, entry.path(), dir.path() / "out");
       // A mistake sample holds only the file it changes: the grader overlays it on correct/.
