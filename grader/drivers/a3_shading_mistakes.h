@@ -25,11 +25,12 @@ namespace driver {
 // "no_distance_falloff":      the light arriving is its intensity, not intensity / r^2;
 // "ambient_per_light":        the ambient term added inside the light loop, once per light (the
 //                             course skeleton's loop);
-// "course_eye_position":      the eye at the course skeleton's (0, 0, 10) against view-space points.
+// "course_eye_position":      the eye at the course skeleton's (0, 0, 10) against view-space points;
+// "course_lighting":          both of the last two, as a shader written from the skeleton has them.
 inline bool is_lighting_mistake(const std::string& mistake) {
   static const char* const known[] = {"missing_normalisation", "half_vector_wrong",   "half_vector_unnormalised",
                                       "specular_unclamped",    "no_distance_falloff", "ambient_per_light",
-                                      "course_eye_position"};
+                                      "course_eye_position",   "course_lighting"};
   return std::find(std::begin(known), std::end(known), mistake) != std::end(known);
 }
 
@@ -37,11 +38,13 @@ inline Eigen::Vector3f blinn_phong_mistake(const fragment_shader_payload& payloa
   using namespace a3_shading;
   const bool raw = mistake == "missing_normalisation";
   auto unit = [raw](const Eigen::Vector3f& x) -> Eigen::Vector3f { return raw ? x : x.normalized(); };
-  const Eigen::Vector3f eye = mistake == "course_eye_position" ? Eigen::Vector3f(0, 0, 10) : eye_pos;
+  const bool course = mistake == "course_lighting";
+  const bool ambient_in_loop = course || mistake == "ambient_per_light";
+  const Eigen::Vector3f eye = course || mistake == "course_eye_position" ? Eigen::Vector3f(0, 0, 10) : eye_pos;
   const Eigen::Vector3f n = unit(payload.normal);
   const Eigen::Vector3f v = unit(eye - payload.view_pos);
   const Eigen::Vector3f ambient = ka.cwiseProduct(amb_light_intensity);
-  Eigen::Vector3f result = mistake == "ambient_per_light" ? Eigen::Vector3f::Zero() : ambient;
+  Eigen::Vector3f result = ambient_in_loop ? Eigen::Vector3f::Zero() : ambient;
   for (const light& source : lights) {
     const Eigen::Vector3f to_light = source.position - payload.view_pos;
     const Eigen::Vector3f l = unit(to_light);
@@ -50,7 +53,7 @@ inline Eigen::Vector3f blinn_phong_mistake(const fragment_shader_payload& payloa
                                                                       : unit(l + v);
     const Eigen::Vector3f arriving =
         mistake == "no_distance_falloff" ? source.intensity : Eigen::Vector3f(source.intensity / to_light.squaredNorm());
-    if (mistake == "ambient_per_light") result += ambient;
+    if (ambient_in_loop) result += ambient;
     const float specular =
         mistake == "specular_unclamped" ? std::pow(n.dot(h), p) : std::pow(std::max(0.0f, n.dot(h)), p);
     result += payload.color.cwiseProduct(arriving) * std::max(0.0f, n.dot(l));

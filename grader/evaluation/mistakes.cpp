@@ -129,6 +129,10 @@ const char* const kCourseEyePosition =
     "This is the course skeleton's convention: the eye at (0, 0, 10) against view-space points, which puts the "
     "viewer 20 units behind the camera and moves the highlights. The kit's handout asks for the eye at the "
     "view-space origin, a3_shading::eye_pos = (0, 0, 0), where the camera is in view space.";
+const char* const kCourseLighting =
+    "This is the course skeleton's lighting, both of its conventions: the eye at (0, 0, 10) against view-space "
+    "points and the ambient term added inside the light loop, once per light. The kit's handout asks for the eye "
+    "at the view-space origin, a3_shading::eye_pos = (0, 0, 0), and the ambient term once, before the loop.";
 const char* const kCourseTangent =
     "This is the course skeleton's convention: the tangent t = (x y / sqrt(x^2 + z^2), sqrt(x^2 + z^2), "
     "z y / sqrt(x^2 + z^2)), which is not perpendicular to the normal off the equator and points along v. The "
@@ -234,7 +238,8 @@ void add_a3_call_mistakes(const test_spec& t, const function_info& f, std::vecto
          {std::pair{"missing_normalisation", kMissingNormalisation}, std::pair{"half_vector_wrong", kHalfVectorWrong},
           std::pair{"half_vector_unnormalised", kHalfVectorUnnormalised},
           std::pair{"specular_unclamped", kSpecularUnclamped}, std::pair{"no_distance_falloff", kNoDistanceFalloff},
-          std::pair{"ambient_per_light", kAmbientPerLight}, std::pair{"course_eye_position", kCourseEyePosition}})
+          std::pair{"ambient_per_light", kAmbientPerLight}, std::pair{"course_eye_position", kCourseEyePosition},
+          std::pair{"course_lighting", kCourseLighting}})
       out.push_back(driver_mistake(t, "shader_mistake", json::array({shader, id}), id, message));
   }
   if (shader == "bump_fragment_shader" || shader == "displacement_fragment_shader")
@@ -554,8 +559,8 @@ void add_filled_scene_mistakes(const test_spec& t, std::vector<mistake_model>& o
 }  // namespace
 
 const std::vector<std::string>& convention_models() {
-  static const std::vector<std::string> ids{"depth_reversed", "ambient_per_light", "course_eye_position",
-                                            "course_tangent", "course_displacement_height"};
+  static const std::vector<std::string> ids{"depth_reversed",  "ambient_per_light", "course_eye_position",
+                                            "course_lighting", "course_tangent",    "course_displacement_height"};
   return ids;
 }
 
