@@ -106,6 +106,11 @@ const char* const kMsaaColourTimesCoverage =
     "n given to set_sample): coverage is then counted twice, since the resolve already averages the samples, and "
     "every edge is darkened, also the edge that two triangles share. Give a covered sample the triangle's colour "
     "as it is.";
+const char* const kMsaaSampleIndexOverlap =
+    "This is MSAA with sample s of pixel (x, y) stored at get_index(x, y) + s: the samples of neighbouring pixels "
+    "share cells, and the resolve reads each pixel's n samples from get_index(x, y) * n + s, where other pixels' "
+    "samples are, so the picture comes out squeezed and torn. Use sample_depth(x, y, s) and set_sample(x, y, s, "
+    "colour), or the index get_sample_index(x, y, s).";
 const char* const kMissingNormalisation =
     "This is Blinn-Phong with no vector made unit length: n as interpolated, l = light - point, v = eye - point and "
     "h = l + v. Dot products of such vectors are not cosines (l is about 30 units long here), so the diffuse and "
@@ -440,6 +445,7 @@ void add_call_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
 void add_msaa_mistakes(std::vector<mistake_model>& out) {
   out.push_back({"msaa_black_edges", kBlackEdges, nullptr});
   out.push_back({"msaa_colour_times_coverage", kMsaaColourTimesCoverage, nullptr});
+  out.push_back({"msaa_sample_index_overlap", kMsaaSampleIndexOverlap, nullptr});
 }
 
 void add_screen_triangle_mistakes(const test_spec& t, std::vector<mistake_model>& out) {
@@ -672,6 +678,49 @@ image_data colour_times_coverage_image(const std::vector<screen_triangle>& trian
   return img;
 }
 
+image_data sample_index_overlap_image(const std::vector<screen_triangle>& triangles, int width, int height,
+                                      int samples) {
+  const std::vector<Eigen::Vector2d> offsets = sample_offsets(samples);
+  const size_t n = offsets.size(), pixels = size_t(width) * height;
+  std::vector<Eigen::Vector3f> colour(pixels * n, Eigen::Vector3f::Zero());
+  std::vector<float> depth(pixels * n, std::numeric_limits<float>::infinity());
+  auto get_index = [&](int x, int y) { return size_t(height - 1 - y) * width + x; };
+  for (screen_triangle t : triangles) {
+    // The vertices as the submission has them, in float: a sample within a rounding of an edge
+    // lands in another pixel's cell here, where no ambiguity of the test covers it.
+    for (Eigen::Vector3d& p : t.v) p = p.cast<float>().cast<double>();
+    if (t.signed_area() == 0) continue;
+    const int x0 = std::max(0, int(std::floor(std::min({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
+    const int x1 = std::min(width - 1, int(std::floor(std::max({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
+    const int y0 = std::max(0, int(std::floor(std::min({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
+    const int y1 = std::min(height - 1, int(std::floor(std::max({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        for (size_t s = 0; s < n; ++s) {
+          const double sx = x + offsets[s].x(), sy = y + offsets[s].y();
+          if (!t.inside_top_left(sx, sy)) continue;  // the reference's insideTriangle, A2T1 being upstream
+          const float d = float(t.depth_at(sx, sy));
+          const size_t cell = get_index(x, y) + s;
+          if (!(d < depth[cell])) continue;
+          depth[cell] = d;
+          colour[cell] = t.color.cast<float>();
+        }
+  }
+  image_data img;
+  img.width = width;
+  img.height = height;
+  img.color.assign(pixels * 3, 0.0f);
+  img.depth.assign(pixels, std::numeric_limits<float>::infinity());
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const size_t p = get_index(x, y), i = img.index(x, y);
+      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+      for (size_t s = 0; s < n; ++s) sum += colour[p * n + s];
+      for (int c = 0; c < 3; ++c) img.color[i * 3 + c] = sum[c] / float(n);
+    }
+  return img;
+}
+
 std::optional<driver_output> output_model(const mistake_model& model, const test_spec& test,
                                           const driver_output& expected) {
   if (!model.input.is_null()) return std::nullopt;
@@ -745,14 +794,17 @@ std::optional<driver_output> output_model(const mistake_model& model, const test
     out.image = std::move(img);
     return out;
   }
-  if (model.id == "msaa_black_edges" || model.id == "msaa_colour_times_coverage") {
+  if (model.id == "msaa_black_edges" || model.id == "msaa_colour_times_coverage" ||
+      model.id == "msaa_sample_index_overlap") {
     std::vector<screen_triangle> tris = expected.screen_triangles;
     std::string error;
     if (kind == "screen_triangles" && !parse_triangles(test.input["triangles"], tris, error)) return std::nullopt;
     const int samples = samples_per_pixel(test);
     out.doc = expected.doc;
     out.image = model.id == "msaa_black_edges" ? one_depth_per_pixel_image(tris, e.width, e.height, samples)
-                : colour_times_coverage_image(tris, e.width, e.height, samples);
+                : model.id == "msaa_colour_times_coverage"
+                    ? colour_times_coverage_image(tris, e.width, e.height, samples)
+                    : sample_index_overlap_image(tris, e.width, e.height, samples);
     out.screen_triangles = tris;
     return out;
   }

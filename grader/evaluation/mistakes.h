@@ -50,4 +50,11 @@ image_data one_depth_per_pixel_image(const std::vector<screen_triangle>& triangl
 image_data colour_times_coverage_image(const std::vector<screen_triangle>& triangles, int width, int height,
                                       int samples);
 
+// MSAA with each sample stored at get_index(x, y) + s instead of get_sample_index(x, y, s) =
+// get_index(x, y) * n + s (get_index(x, y) = (height - 1 - y) * width + x): neighbouring pixels'
+// samples share cells, and the framework's resolve averages the cells p * n .. p * n + n - 1 of
+// pixel p, which hold other pixels' samples.
+image_data sample_index_overlap_image(const std::vector<screen_triangle>& triangles, int width, int height,
+                                      int samples);
+
 }  // namespace grader

@@ -40,6 +40,20 @@ double screen_triangle::depth_at(double x, double y) const {
   return alpha * v[0].z() + beta * v[1].z() + (1 - alpha - beta) * v[2].z();
 }
 
+bool screen_triangle::inside_top_left(double x, double y) const {
+  const double area = signed_area();
+  if (area == 0 || std::isnan(area)) return false;
+  const double orientation = area > 0 ? 1.0 : -1.0;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d &a = v[i], &b = v[(i + 1) % 3];
+    const double dx = orientation * (b.x() - a.x()), dy = orientation * (b.y() - a.y());
+    const double e = orientation * cross(a, b, x, y);
+    if (e < 0) return false;
+    if (e == 0 && !(dy < 0 || (dy == 0 && dx < 0))) return false;  // a tie on an edge neither top nor left
+  }
+  return true;
+}
+
 double screen_triangle::depth_w_reciprocal(double x, double y) const {
   const double area = signed_area();
   if (area == 0) return std::numeric_limits<double>::quiet_NaN();

@@ -29,6 +29,9 @@ struct screen_triangle {
   double edge_distance(double x, double y) const;
   // Strictly inside (all three edge functions of one sign, none zero).
   bool inside(double x, double y) const;
+  // Inside by the top-left rule, as the reference's insideTriangle decides (docs/students/conventions.md):
+  // a point on an edge is inside when the edge is a top or a left one.
+  bool inside_top_left(double x, double y) const;
 };
 
 // Distance from (x, y) to the segment a -> b (x and y of a and b).
