@@ -13,7 +13,7 @@
 #      (and GRADER_ALLOW_UNSAFE_SANDBOX=1, without which the grader refuses that mode), as in
 #      a container where bubblewrap cannot run: student code under a throwaway user id, which must
 #      still reach the headers and objects it compiles and links with;
-#   4. each sample of grader/samples/<a>/ is copied into <root>/submission whole, as a student
+#   4. correct/ and three other samples of grader/samples/<a>/ are each copied into <root>/submission whole, as a student
 #      would upload it (correct/'s files, then the sample's over them), and graded by
 #      run_autograder; results.json's total and each test's name and score must equal those of
 #      `<build>/bin/grader grade` on the sample's own folder (which the grader overlays on correct/);
@@ -132,7 +132,12 @@ zero_with() {
   grep -q "\"output\": \".*$1" "$root/results/results.json" || fail "expected an output saying \"$1\": $(head -c 600 "$root/results/results.json")"
 }
 
-samples=("$repo/grader/samples/$assignment"/*/)
+# correct/ and the first three others by name: the package's verdicts on every sample's own
+# mistake are the samples test's (tests/grader/cli/grading_tests.cpp); here each costs two gradings.
+samples=("$repo/grader/samples/$assignment/correct/")
+for other in "$repo/grader/samples/$assignment"/*/; do
+  [[ $other == */correct/ || ${#samples[@]} -ge 4 ]] || samples+=("$other")
+done
 [[ ${#samples[@]} -gt 1 ]] || fail "no samples in grader/samples/$assignment"
 for sample in "${samples[@]}"; do
   name=$(basename "$sample")
