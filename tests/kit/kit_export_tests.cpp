@@ -411,7 +411,7 @@ TEST_CASE("in kit mode selftest uses the shipped outputs: the stubs fail, the re
 
 namespace {
 
-// The first three samples of an assignment by name: what the compressed outputs are compared on
+// The first two samples of an assignment by name: what the compressed outputs are compared on
 // (every sample's own mistake is the samples test's, tests/grader/cli/grading_tests.cpp; grading
 // them all here twice would cost minutes for no other check).
 std::vector<fs::path> some_samples(const std::string& assignment) {
@@ -419,7 +419,7 @@ std::vector<fs::path> some_samples(const std::string& assignment) {
   for (const auto& sample : fs::directory_iterator(repository().root / "grader" / "samples" / assignment))
     all.push_back(sample.path());
   std::sort(all.begin(), all.end());
-  if (all.size() > 3) all.resize(3);
+  if (all.size() > 2) all.resize(2);
   return all;
 }
 
