@@ -1,6 +1,7 @@
 #include "evaluation/mistakes.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -603,6 +604,18 @@ Eigen::Matrix4d lecture_projection(double fov, double aspect, double n, double f
   return scale * translate * persp;
 }
 
+namespace {
+
+// The pixels of a triangle's bounding box, clamped to the image: x0..x1, y0..y1 inclusive.
+std::array<int, 4> pixel_box(const screen_triangle& t, int width, int height) {
+  return {std::max(0, int(std::floor(std::min({t.v[0].x(), t.v[1].x(), t.v[2].x()})))),
+          std::min(width - 1, int(std::floor(std::max({t.v[0].x(), t.v[1].x(), t.v[2].x()})))),
+          std::max(0, int(std::floor(std::min({t.v[0].y(), t.v[1].y(), t.v[2].y()})))),
+          std::min(height - 1, int(std::floor(std::max({t.v[0].y(), t.v[1].y(), t.v[2].y()}))))};
+}
+
+}  // namespace
+
 image_data one_depth_per_pixel_image(const std::vector<screen_triangle>& triangles, int width, int height, int samples,
                                      model_depth depth) {
   image_data img;
@@ -613,10 +626,7 @@ image_data one_depth_per_pixel_image(const std::vector<screen_triangle>& triangl
   const std::vector<Eigen::Vector2d> offsets = sample_offsets(samples);
   for (const screen_triangle& t : triangles) {
     if (t.signed_area() == 0) continue;
-    const int x0 = std::max(0, int(std::floor(std::min({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
-    const int x1 = std::min(width - 1, int(std::floor(std::max({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
-    const int y0 = std::max(0, int(std::floor(std::min({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
-    const int y1 = std::min(height - 1, int(std::floor(std::max({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
+    const auto [x0, x1, y0, y1] = pixel_box(t, width, height);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         int count = 0;
@@ -642,10 +652,7 @@ image_data colour_times_coverage_image(const std::vector<screen_triangle>& trian
   std::vector<float> depth(pixels * n, std::numeric_limits<float>::infinity());
   for (const screen_triangle& t : triangles) {
     if (t.signed_area() == 0) continue;
-    const int x0 = std::max(0, int(std::floor(std::min({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
-    const int x1 = std::min(width - 1, int(std::floor(std::max({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
-    const int y0 = std::max(0, int(std::floor(std::min({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
-    const int y1 = std::min(height - 1, int(std::floor(std::max({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
+    const auto [x0, x1, y0, y1] = pixel_box(t, width, height);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const size_t p = size_t(y) * width + x;
@@ -690,10 +697,7 @@ image_data sample_index_overlap_image(const std::vector<screen_triangle>& triang
     // lands in another pixel's cell here, where no ambiguity of the test covers it.
     for (Eigen::Vector3d& p : t.v) p = p.cast<float>().cast<double>();
     if (t.signed_area() == 0) continue;
-    const int x0 = std::max(0, int(std::floor(std::min({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
-    const int x1 = std::min(width - 1, int(std::floor(std::max({t.v[0].x(), t.v[1].x(), t.v[2].x()}))));
-    const int y0 = std::max(0, int(std::floor(std::min({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
-    const int y1 = std::min(height - 1, int(std::floor(std::max({t.v[0].y(), t.v[1].y(), t.v[2].y()}))));
+    const auto [x0, x1, y0, y1] = pixel_box(t, width, height);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x)
         for (size_t s = 0; s < n; ++s) {
